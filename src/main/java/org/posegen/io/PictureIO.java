@@ -1,0 +1,98 @@
+package org.posegen.io;
+
+import java.awt.Graphics2D;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Iterator;
+
+import javax.imageio.ImageIO;
+import javax.imageio.ImageReader;
+import javax.imageio.stream.ImageInputStream;
+
+/** Reads character pictures (PNG, JPEG, anything ImageIO reads) safely. */
+public final class PictureIO {
+    /** Largest side accepted, in pixels. */
+    public static final int MAX_SIDE = 16384;
+    /** Largest pixel count accepted (64 megapixels). */
+    public static final long MAX_PIXELS = 64L << 20;
+
+    private PictureIO() {
+    }
+
+    /**
+     * Reads a picture as TYPE_INT_ARGB. The size is checked from the header before any pixel is
+     * decoded, so a huge picture is refused quickly.
+     *
+     * @throws InputException for a missing, unreadable, corrupt, non-picture or too large file
+     */
+    public static BufferedImage read(Path file) {
+        if (!Files.exists(file)) {
+            throw new InputException(file, "no such file");
+        }
+        if (Files.isDirectory(file)) {
+            throw new InputException(file, "is a folder, not a picture");
+        }
+        if (!Files.isReadable(file)) {
+            throw new InputException(file, "cannot be read: permission denied");
+        }
+        try (ImageInputStream in = ImageIO.createImageInputStream(file.toFile())) {
+            if (in == null) {
+                throw new InputException(file, "cannot be opened");
+            }
+            Iterator<ImageReader> readers = ImageIO.getImageReaders(in);
+            if (!readers.hasNext()) {
+                throw new InputException(file, "is not a picture Posegen can read (PNG or JPEG expected)");
+            }
+            ImageReader reader = readers.next();
+            try {
+                reader.setInput(in, true, true);
+                int w = reader.getWidth(0);
+                int h = reader.getHeight(0);
+                if (w <= 0 || h <= 0) {
+                    throw new InputException(file, "has no pixels (" + w + "x" + h + ")");
+                }
+                if (w > MAX_SIDE || h > MAX_SIDE || (long) w * h > MAX_PIXELS) {
+                    throw new InputException(file, "is too large: " + w + "x" + h + " pixels (at most "
+                            + MAX_SIDE + " per side and " + (MAX_PIXELS >> 20) + " megapixels)");
+                }
+                BufferedImage img = reader.read(0);
+                return toArgb(img);
+            } finally {
+                reader.dispose();
+            }
+        } catch (InputException e) {
+            throw e;
+        } catch (IOException | RuntimeException e) {
+            String msg = e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage();
+            throw new InputException(file, "corrupt or truncated picture (" + msg + ")", e);
+        }
+    }
+
+    /** The picture as TYPE_INT_ARGB (the same object when it already is). */
+    public static BufferedImage toArgb(BufferedImage img) {
+        if (img.getType() == BufferedImage.TYPE_INT_ARGB) {
+            return img;
+        }
+        BufferedImage out = new BufferedImage(img.getWidth(), img.getHeight(), BufferedImage.TYPE_INT_ARGB);
+        Graphics2D g = out.createGraphics();
+        g.drawImage(img, 0, 0, null);
+        g.dispose();
+        return out;
+    }
+
+    /** The alpha channel, row by row, one byte per pixel. */
+    public static byte[] alphaMask(BufferedImage argb) {
+        int w = argb.getWidth(), h = argb.getHeight();
+        int[] row = new int[w];
+        byte[] a = new byte[w * h];
+        for (int y = 0; y < h; y++) {
+            argb.getRGB(0, y, w, 1, row, 0, w);
+            for (int x = 0; x < w; x++) {
+                a[y * w + x] = (byte) (row[x] >>> 24);
+            }
+        }
+        return a;
+    }
+}

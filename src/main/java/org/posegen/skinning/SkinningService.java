@@ -1,0 +1,145 @@
+package org.posegen.skinning;
+
+import java.util.stream.IntStream;
+
+import org.posegen.math.Geometry;
+import org.posegen.mesh.CanvasMesh;
+import org.posegen.skeleton.BoneData;
+import org.posegen.skeleton.SkeletonData;
+
+/**
+ * Binds canvas vertices to bones (thesis 5.4). Distances are measured from each vertex's rest
+ * position to each bone's rest segment. Work is split over the available cores.
+ */
+public final class SkinningService {
+    /** Default sigma as a fraction of the skeleton's bounding-box diagonal. */
+    public static final double DEFAULT_SIGMA_FRACTION = 0.03;
+    /** Vertices per parallel task. */
+    private static final int CHUNK = 4096;
+    /** A Gaussian term this many natural-log units below the largest one is below 1e-26 of it: 0. */
+    private static final double LOG_CUTOFF = 60;
+
+    private SkinningService() {
+    }
+
+    /**
+     * The default sigma in pixels: {@value #DEFAULT_SIGMA_FRACTION} of the diagonal of the box
+     * around all bones (about 25 px for a 600 px tall biped), at least 1 px.
+     */
+    public static double defaultSigma(SkeletonData skeleton) {
+        double[] r = skeleton.bounds();
+        return Math.max(1.0, DEFAULT_SIGMA_FRACTION * Math.hypot(r[2] - r[0], r[3] - r[1]));
+    }
+
+    /** Computes weights with the given method; {@code sigma} (pixels) is used by gaussian only. */
+    public static Weights compute(CanvasMesh mesh, SkeletonData skeleton, SkinningMethod method, double sigma) {
+        return switch (method) {
+            case BINARY -> binary(mesh, skeleton);
+            case GAUSSIAN -> gaussian(mesh, skeleton, sigma);
+        };
+    }
+
+    /** Variant A: every vertex fully bound to its nearest bone (the first in rig order on a tie). */
+    public static Weights binary(CanvasMesh mesh, SkeletonData skeleton) {
+        int n = mesh.vertexCount();
+        int nb = skeleton.boneCount();
+        double[] seg = segments(skeleton);
+        float[] rest = mesh.restPositions();
+        float[] out = new float[n * nb];
+        forChunks(n, (from, to) -> {
+            for (int v = from; v < to; v++) {
+                double px = rest[2 * v], py = rest[2 * v + 1];
+                int best = 0;
+                double bestD = Double.MAX_VALUE;
+                for (int b = 0; b < nb; b++) {
+                    double d = Geometry.pointSegmentDistanceSq(px, py, seg[4 * b], seg[4 * b + 1], seg[4 * b + 2], seg[4 * b + 3]);
+                    if (d < bestD) {
+                        bestD = d;
+                        best = b;
+                    }
+                }
+                out[v * nb + best] = 1;
+            }
+        });
+        return new Weights(n, nb, out);
+    }
+
+    /**
+     * Variant B: the weight of bone b is the Gaussian f(x) = 1/(s*sqrt(2pi)) * exp(-x^2 / (2 s^2))
+     * of the distance x, with s = sigma * reach(b), divided by the sum over all bones. It is
+     * computed in log space relative to the largest term, so it never underflows to 0/0: where all
+     * terms are tiny the result tends to the nearest bone, as the exact formula does.
+     */
+    public static Weights gaussian(CanvasMesh mesh, SkeletonData skeleton, double sigma) {
+        if (!(sigma > 0) || Double.isInfinite(sigma)) {
+            throw new IllegalArgumentException("sigma must be a positive number of pixels, got " + sigma);
+        }
+        int n = mesh.vertexCount();
+        int nb = skeleton.boneCount();
+        double[] seg = segments(skeleton);
+        double[] logNorm = new double[nb];
+        double[] inv2s2 = new double[nb];
+        for (int b = 0; b < nb; b++) {
+            double s = sigma * skeleton.bone(b).reach();
+            logNorm[b] = -Math.log(s);
+            inv2s2[b] = 1.0 / (2 * s * s);
+        }
+        float[] rest = mesh.restPositions();
+        float[] out = new float[n * nb];
+        forChunks(n, (from, to) -> {
+            double[] logs = new double[nb];
+            for (int v = from; v < to; v++) {
+                double px = rest[2 * v], py = rest[2 * v + 1];
+                double max = -Double.MAX_VALUE;
+                for (int b = 0; b < nb; b++) {
+                    double d2 = Geometry.pointSegmentDistanceSq(px, py, seg[4 * b], seg[4 * b + 1], seg[4 * b + 2], seg[4 * b + 3]);
+                    double l = logNorm[b] - d2 * inv2s2[b];
+                    logs[b] = l;
+                    if (l > max) {
+                        max = l;
+                    }
+                }
+                double sum = 0;
+                for (int b = 0; b < nb; b++) {
+                    double e = logs[b] - max;
+                    double w = e < -LOG_CUTOFF ? 0 : Math.exp(e);
+                    logs[b] = w;
+                    sum += w;
+                }
+                double inv = 1.0 / sum; // sum >= 1: the largest term is exp(0)
+                int o = v * nb;
+                for (int b = 0; b < nb; b++) {
+                    out[o + b] = (float) (logs[b] * inv);
+                }
+            }
+        });
+        return new Weights(n, nb, out);
+    }
+
+    /** Rest segments of all bones, x0 y0 x1 y1 per bone. */
+    static double[] segments(SkeletonData skeleton) {
+        double[] s = new double[4 * skeleton.boneCount()];
+        for (int b = 0; b < skeleton.boneCount(); b++) {
+            BoneData d = skeleton.bone(b);
+            s[4 * b] = d.startX();
+            s[4 * b + 1] = d.startY();
+            s[4 * b + 2] = d.endX();
+            s[4 * b + 3] = d.endY();
+        }
+        return s;
+    }
+
+    interface RangeTask {
+        void run(int from, int to);
+    }
+
+    /** Runs {@code task} over [0, n) in chunks, in parallel when there is enough work. */
+    static void forChunks(int n, RangeTask task) {
+        int chunks = (n + CHUNK - 1) / CHUNK;
+        if (chunks <= 1) {
+            task.run(0, n);
+            return;
+        }
+        IntStream.range(0, chunks).parallel().forEach(c -> task.run(c * CHUNK, Math.min(n, (c + 1) * CHUNK)));
+    }
+}
