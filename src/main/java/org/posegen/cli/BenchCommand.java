@@ -1,0 +1,133 @@
+package org.posegen.cli;
+
+import java.awt.Graphics2D;
+import java.awt.RenderingHints;
+import java.awt.image.BufferedImage;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.Callable;
+
+import org.posegen.io.Home;
+import org.posegen.io.PictureIO;
+import org.posegen.io.RigIO;
+import org.posegen.mesh.CanvasBuilder;
+import org.posegen.mesh.CanvasMesh;
+import org.posegen.render.GlSupport;
+import org.posegen.render.OffscreenRenderer;
+import org.posegen.render.RenderStyle;
+import org.posegen.skeleton.BoneData;
+import org.posegen.skeleton.Pose;
+import org.posegen.skeleton.Skeleton;
+import org.posegen.skeleton.SkeletonData;
+import org.posegen.skinning.Deformer;
+import org.posegen.skinning.Influences;
+import org.posegen.skinning.SkinningService;
+import org.posegen.skinning.Weights;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/** Times the core operations on the thesis's canvas sizes. */
+@Command(name = "bench", mixinStandardHelpOptions = true,
+        description = "Time canvas creation, skinning, posing and rendering on 640x480 canvases of 10,004 and "
+                + "153,600 triangles with the default 19-bone biped; prints one line per measurement.")
+final class BenchCommand implements Callable<Integer> {
+    static final int WIDTH = 640;
+    static final int HEIGHT = 480;
+    static final int[][] GRIDS = {{82, 61}, {320, 240}};
+
+    @Option(names = "--runs", defaultValue = "15", description = "Timed runs per operation (default: ${DEFAULT-VALUE}).")
+    int runs;
+
+    @Option(names = "--warmup", defaultValue = "30", description = "Untimed warm-up runs per operation (default: ${DEFAULT-VALUE}).")
+    int warmup;
+
+    @Option(names = "--no-render", description = "Skip the render measurement.")
+    boolean noRender;
+
+    @Override
+    public Integer call() {
+        if (runs < 1 || warmup < 0) {
+            throw new picocli.CommandLine.ParameterException(new picocli.CommandLine(this), "--runs must be >= 1 and --warmup >= 0");
+        }
+        BufferedImage source = PictureIO.read(Home.defaultPicture());
+        SkeletonData rig = fitted(RigIO.read(Home.defaultRig()), source.getWidth(), source.getHeight());
+        BufferedImage picture = fittedPicture(source);
+        int nb = rig.boneCount();
+        Pose a = new Pose("a", Map.of("upper_arm_r", 60.0, "lower_arm_r", 100.0, "upper_arm_l", 200.0, "upper_leg_l", 250.0));
+        Pose b = new Pose("b", Map.of("upper_arm_r", 300.0, "lower_arm_r", 330.0, "upper_arm_l", 120.0, "upper_leg_l", 290.0));
+        double[] pa = a.resolve(rig), pb = b.resolve(rig);
+        List<String> lines = new ArrayList<>();
+        OffscreenRenderer renderer = !noRender && GlSupport.isAvailable() ? new OffscreenRenderer() : null;
+        try {
+            for (int[] g : GRIDS) {
+                int tris = 2 * g[0] * g[1];
+                emit(lines, Timing.line("canvas", tris, nb, Timing.measure(warmup, runs,
+                        () -> CanvasBuilder.build(WIDTH, HEIGHT, g[0], g[1], null))));
+                CanvasMesh mesh = CanvasBuilder.build(WIDTH, HEIGHT, g[0], g[1], null);
+                emit(lines, Timing.line("skin-binary", tris, nb, Timing.measure(warmup, runs,
+                        () -> SkinningService.binary(mesh, rig))));
+                double sigma = SkinningService.defaultSigma(rig);
+                emit(lines, Timing.line("skin-gaussian", tris, nb, Timing.measure(warmup, runs,
+                        () -> SkinningService.gaussian(mesh, rig, sigma))));
+                Weights w = SkinningService.gaussian(mesh, rig, sigma);
+                Influences inf = Influences.of(w);
+                Skeleton sk = new Skeleton(rig);
+                Deformer def = new Deformer(nb);
+                boolean[] flip = {false};
+                emit(lines, Timing.line("pose", tris, nb, Timing.measure(warmup, runs, () -> {
+                    sk.setAngles(flip[0] ? pa : pb);
+                    flip[0] = !flip[0];
+                    def.deform(mesh, inf, sk);
+                })));
+                if (renderer != null) {
+                    RenderStyle style = new RenderStyle();
+                    emit(lines, Timing.line("render", tris, nb, Timing.measure(warmup, runs, () -> {
+                        sk.setAngles(flip[0] ? pa : pb);
+                        flip[0] = !flip[0];
+                        def.deform(mesh, inf, sk);
+                        renderer.render(mesh, picture, style, 1.0);
+                    })));
+                }
+            }
+        } finally {
+            if (renderer != null) {
+                renderer.close();
+            }
+        }
+        if (renderer == null && !noRender) {
+            System.out.println("# render skipped: " + GlSupport.unavailableReason());
+        }
+        return 0;
+    }
+
+    private static void emit(List<String> lines, String line) {
+        lines.add(line);
+        System.out.println(line);
+        System.out.flush();
+    }
+
+    /** The rig moved with its picture when that is scaled into the 640x480 bench canvas (as {@link #fittedPicture}). */
+    static SkeletonData fitted(SkeletonData rig, int pictureWidth, int pictureHeight) {
+        double s = Math.min((double) WIDTH / pictureWidth, (double) HEIGHT / pictureHeight);
+        double ox = (WIDTH - (int) Math.round(pictureWidth * s)) / 2;
+        double oy = (HEIGHT - (int) Math.round(pictureHeight * s)) / 2;
+        List<BoneData> bones = new ArrayList<>();
+        for (BoneData b : rig.bones()) {
+            bones.add(b.withPositions(ox + s * b.startX(), oy + s * b.startY(), ox + s * b.endX(), oy + s * b.endY()));
+        }
+        return rig.withBones(bones);
+    }
+
+    /** The picture scaled into 640x480, letterboxed. */
+    static BufferedImage fittedPicture(BufferedImage p) {
+        BufferedImage out = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_ARGB);
+        double s = Math.min((double) WIDTH / p.getWidth(), (double) HEIGHT / p.getHeight());
+        int w = (int) Math.round(p.getWidth() * s), h = (int) Math.round(p.getHeight() * s);
+        Graphics2D g = out.createGraphics();
+        g.setRenderingHint(RenderingHints.KEY_INTERPOLATION, RenderingHints.VALUE_INTERPOLATION_BILINEAR);
+        g.drawImage(p, (WIDTH - w) / 2, (HEIGHT - h) / 2, w, h, null); // same offset as fitted()
+        g.dispose();
+        return out;
+    }
+}

@@ -1,0 +1,76 @@
+package org.posegen.cli;
+
+import java.nio.file.Path;
+
+import org.posegen.io.Home;
+import org.posegen.io.PictureIO;
+import org.posegen.io.RigIO;
+import org.posegen.mesh.CanvasBuilder;
+import org.posegen.scene.BindSettings;
+import org.posegen.scene.RiggedCharacter;
+import org.posegen.skinning.SkinningMethod;
+import picocli.CommandLine.Option;
+
+/** The options every command that binds a picture to a rig shares. */
+public final class CharacterOptions {
+    @Option(names = "--image", paramLabel = "IMG", description = "Character picture (PNG or JPEG). Default: the default character.")
+    Path image;
+
+    @Option(names = "--rig", paramLabel = "RIG.json", description = "Rig fitted to the picture. Default: the default character's rig.")
+    Path rig;
+
+    @Option(names = "--skinning", paramLabel = "METHOD", converter = SkinningConverter.class,
+            description = "binary or gaussian (default: ${DEFAULT-VALUE}).", defaultValue = "gaussian")
+    SkinningMethod skinning;
+
+    @Option(names = "--sigma", paramLabel = "PX", description = "Gaussian sigma in pixels (default: 3% of the rig's diagonal).")
+    Double sigma;
+
+    @Option(names = "--cell", paramLabel = "PX", description = "Canvas square size in pixels (default: ${DEFAULT-VALUE}).",
+            defaultValue = "" + CanvasBuilder.DEFAULT_CELL)
+    double cell;
+
+    @Option(names = "--no-trim", description = "Keep canvas squares over fully transparent parts of the picture.")
+    boolean noTrim;
+
+    BindSettings settings() {
+        return new BindSettings(skinning, sigma == null ? Double.NaN : sigma, cell, !noTrim);
+    }
+
+    Path imagePath() {
+        return image != null ? image : Home.defaultPicture();
+    }
+
+    Path rigPath() {
+        return rig != null ? rig : Home.defaultRig();
+    }
+
+    /** Loads the picture and rig and binds them. @throws org.posegen.io.InputException for bad files */
+    RiggedCharacter load() {
+        if (!(cell > 0)) {
+            throw new picocli.CommandLine.ParameterException(new picocli.CommandLine(this), "--cell must be positive, got " + cell);
+        }
+        if (sigma != null && !(sigma > 0)) {
+            throw new picocli.CommandLine.ParameterException(new picocli.CommandLine(this), "--sigma must be positive, got " + sigma);
+        }
+        var picture = PictureIO.read(imagePath());
+        var skeleton = RigIO.read(rigPath());
+        try {
+            return RiggedCharacter.bind(picture, skeleton, settings());
+        } catch (IllegalArgumentException e) {
+            throw new org.posegen.io.InputException(imagePath(), e.getMessage(), e);
+        }
+    }
+
+    /** Parses --skinning values. */
+    static final class SkinningConverter implements picocli.CommandLine.ITypeConverter<SkinningMethod> {
+        @Override
+        public SkinningMethod convert(String value) {
+            try {
+                return SkinningMethod.parse(value);
+            } catch (IllegalArgumentException e) {
+                throw new picocli.CommandLine.TypeConversionException(e.getMessage());
+            }
+        }
+    }
+}

@@ -1,0 +1,56 @@
+package org.posegen.io;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * Where Posegen's own files are: the installation folder holding {@code assets/} and {@code poses/}
+ * (system property {@code posegen.home}, which the launcher sets, else the working folder), and the
+ * user's own pose folder ({@code ~/.posegen/poses}, or the property {@code posegen.userPoses}).
+ */
+public final class Home {
+    private Home() {
+    }
+
+    public static Path dir() {
+        String p = System.getProperty("posegen.home");
+        return p != null && !p.isBlank() ? Path.of(p) : Path.of("").toAbsolutePath();
+    }
+
+    /** The default character picture. */
+    public static Path defaultPicture() {
+        return dir().resolve("assets/character.png");
+    }
+
+    /** The default character's fitted rig. */
+    public static Path defaultRig() {
+        return dir().resolve("assets/character.rig.json");
+    }
+
+    /** The stored poses shipped with Posegen. */
+    public static Path storedPoses() {
+        return dir().resolve("poses");
+    }
+
+    /** The user's own pose folder (it may not exist yet). */
+    public static Path userPoses() {
+        String p = System.getProperty("posegen.userPoses");
+        return p != null && !p.isBlank() ? Path.of(p) : Path.of(System.getProperty("user.home"), ".posegen", "poses");
+    }
+
+    /** Folders a pose NAME is looked up in, in order: the working folder's poses/, the shipped ones, the user's. */
+    public static List<Path> poseFolders() {
+        List<Path> r = new ArrayList<>();
+        Path local = Path.of("poses").toAbsolutePath();
+        if (Files.isDirectory(local)) {
+            r.add(local);
+        }
+        if (!r.contains(storedPoses().toAbsolutePath())) {
+            r.add(storedPoses().toAbsolutePath());
+        }
+        r.add(userPoses());
+        return r;
+    }
+}

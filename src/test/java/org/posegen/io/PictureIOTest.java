@@ -1,0 +1,97 @@
+package org.posegen.io;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Arrays;
+
+import javax.imageio.ImageIO;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class PictureIOTest {
+    @TempDir
+    Path dir;
+
+    @Test
+    void pngKeepsItsAlpha() {
+        BufferedImage img = new BufferedImage(7, 5, BufferedImage.TYPE_INT_ARGB);
+        img.setRGB(3, 2, 0x80FF0000);
+        Path f = dir.resolve("a.png");
+        AtomicFiles.writePng(f, img);
+        BufferedImage back = PictureIO.read(f);
+        assertEquals(7, back.getWidth());
+        assertEquals(0x80FF0000, back.getRGB(3, 2));
+        assertEquals(0, back.getRGB(0, 0) >>> 24);
+        byte[] mask = PictureIO.alphaMask(back);
+        assertEquals((byte) 0x80, mask[2 * 7 + 3]);
+    }
+
+    @Test
+    void notAPictureIsRefused() throws IOException {
+        Path f = dir.resolve("fake.png");
+        Files.writeString(f, "this is text, not a PNG");
+        InputException e = assertThrows(InputException.class, () -> PictureIO.read(f));
+        assertTrue(e.getMessage().startsWith(f.toString()) && e.getMessage().contains("not a picture"), e.getMessage());
+    }
+
+    @Test
+    void truncatedPngIsRefused() throws IOException {
+        BufferedImage img = new BufferedImage(64, 64, BufferedImage.TYPE_INT_ARGB);
+        for (int i = 0; i < 64; i++) {
+            img.setRGB(i, i, 0xFF123456 + i);
+        }
+        ByteArrayOutputStream bo = new ByteArrayOutputStream();
+        ImageIO.write(img, "png", bo);
+        byte[] all = bo.toByteArray();
+        Path f = dir.resolve("cut.png");
+        Files.write(f, Arrays.copyOf(all, all.length / 2));
+        InputException e = assertThrows(InputException.class, () -> PictureIO.read(f));
+        assertTrue(e.getMessage().contains("corrupt"), e.getMessage());
+    }
+
+    @Test
+    void hugePictureIsRefusedFromItsHeader() throws IOException {
+        // a valid PNG header claiming 20000 x 20000 pixels, with no pixel data behind it
+        ByteArrayOutputStream bo = new ByteArrayOutputStream();
+        ImageIO.write(new BufferedImage(1, 1, BufferedImage.TYPE_INT_ARGB), "png", bo);
+        byte[] png = bo.toByteArray();
+        // IHDR width/height live at bytes 16..23; the CRC is not checked before the size is read
+        java.nio.ByteBuffer.wrap(png, 16, 8).putInt(20000).putInt(20000);
+        Path f = dir.resolve("huge.png");
+        Files.write(f, png);
+        InputException e = assertThrows(InputException.class, () -> PictureIO.read(f));
+        assertTrue(e.getMessage().contains("too large") || e.getMessage().contains("corrupt"), e.getMessage());
+    }
+
+    @Test
+    void missingFolderForOutputIsNamedAndNothingIsWritten() {
+        Path f = dir.resolve("no/such/dir/x.png");
+        InputException e = assertThrows(InputException.class,
+                () -> AtomicFiles.writePng(f, new BufferedImage(1, 1, BufferedImage.TYPE_INT_ARGB)));
+        assertTrue(e.getMessage().startsWith(f.toString()), e.getMessage());
+        assertFalse(Files.exists(f));
+    }
+
+    @Test
+    void failedWriteLeavesTheOldFileAndNoTemporary() throws IOException {
+        Path f = dir.resolve("keep.txt");
+        Files.writeString(f, "old");
+        assertThrows(InputException.class, () -> AtomicFiles.write(f, out -> {
+            out.write("half".getBytes());
+            throw new IOException("disk full");
+        }));
+        assertEquals("old", Files.readString(f));
+        try (var s = Files.list(dir)) {
+            assertEquals(1, s.count(), "no temporary file left behind");
+        }
+    }
+}
