@@ -1,7 +1,6 @@
 package org.posegen.skeleton;
 
 import java.util.ArrayList;
-import java.util.Collections;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
@@ -169,7 +168,7 @@ public final class SkeletonData {
 
     /** All bones in index order, as a new unmodifiable list. */
     public List<BoneData> bones() {
-        return Collections.unmodifiableList(List.of(bones));
+        return List.of(bones);
     }
 
     /** The index of the named bone, or -1. */
