@@ -73,6 +73,7 @@ final class AnimateCommand implements Callable<Integer> {
         float[] segments = new float[4 * c.rig().boneCount()];
         int digits = Math.max(4, String.valueOf(frames).length());
         try (OffscreenRenderer r = Rendering.open()) {
+            r.setTriangleOrder(c.triangleOrder()); // bones' draw orders decide what lies in front
             for (int k = 1; k <= frames; k++) {
                 c.setAngles(in.anglesAt(PoseInterpolator.frameParameter(k, frames)));
                 BufferedImage img = r.render(c.mesh(), c.picture(), output.style(c, segments), output.scale);

@@ -32,6 +32,9 @@ import picocli.CommandLine.Option;
         description = "Time canvas creation, skinning, posing and rendering on 640x480 canvases of 10,004 and "
                 + "153,600 triangles with the default 19-bone biped; prints one line per measurement.")
 final class BenchCommand implements Callable<Integer> {
+    @picocli.CommandLine.Spec
+    picocli.CommandLine.Model.CommandSpec spec;
+
     static final int WIDTH = 640;
     static final int HEIGHT = 480;
     static final int[][] GRIDS = {{82, 61}, {320, 240}};
@@ -48,12 +51,13 @@ final class BenchCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         if (runs < 1 || warmup < 0) {
-            throw new picocli.CommandLine.ParameterException(new picocli.CommandLine(this), "--runs must be >= 1 and --warmup >= 0");
+            throw new picocli.CommandLine.ParameterException(spec.commandLine(), "--runs must be >= 1 and --warmup >= 0");
         }
         BufferedImage source = PictureIO.read(Home.defaultPicture());
         SkeletonData rig = fitted(RigIO.read(Home.defaultRig()), source.getWidth(), source.getHeight());
         BufferedImage picture = fittedPicture(source);
         int nb = rig.boneCount();
+        byte[] mask = PictureIO.alphaMask(picture);
         Pose a = new Pose("a", Map.of("upper_arm_r", 60.0, "lower_arm_r", 100.0, "upper_arm_l", 200.0, "upper_leg_l", 250.0));
         Pose b = new Pose("b", Map.of("upper_arm_r", 300.0, "lower_arm_r", 330.0, "upper_arm_l", 120.0, "upper_leg_l", 290.0));
         double[] pa = a.resolve(rig), pb = b.resolve(rig);
@@ -70,6 +74,8 @@ final class BenchCommand implements Callable<Integer> {
                 double sigma = SkinningService.defaultSigma(rig);
                 emit(lines, Timing.line("skin-gaussian", tris, nb, Timing.measure(warmup, runs,
                         () -> SkinningService.gaussian(mesh, rig, sigma))));
+                emit(lines, Timing.line("skin-contour", tris, nb, Timing.measure(warmup, runs,
+                        () -> SkinningService.contour(mesh, rig, sigma, mask))));
                 Weights w = SkinningService.gaussian(mesh, rig, sigma);
                 Influences inf = Influences.of(w);
                 Skeleton sk = new Skeleton(rig);

@@ -8,11 +8,17 @@ import org.posegen.io.RigIO;
 import org.posegen.mesh.CanvasBuilder;
 import org.posegen.scene.BindSettings;
 import org.posegen.scene.RiggedCharacter;
+import org.posegen.skinning.BlendMode;
 import org.posegen.skinning.SkinningMethod;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
 
 /** The options every command that binds a picture to a rig shares. */
 public final class CharacterOptions {
+    @Spec(Spec.Target.MIXEE)
+    CommandSpec command;
+
     @Option(names = "--image", paramLabel = "IMG", description = "Character picture (PNG or JPEG). Default: the default character.")
     Path image;
 
@@ -20,10 +26,16 @@ public final class CharacterOptions {
     Path rig;
 
     @Option(names = "--skinning", paramLabel = "METHOD", converter = SkinningConverter.class,
-            description = "binary or gaussian (default: ${DEFAULT-VALUE}).", defaultValue = "gaussian")
+            description = "binary, gaussian or contour (gaussian of the distance inside the picture's opaque area) "
+                    + "(default: ${DEFAULT-VALUE}).", defaultValue = "gaussian")
     SkinningMethod skinning;
 
-    @Option(names = "--sigma", paramLabel = "PX", description = "Gaussian sigma in pixels (default: 3% of the rig's diagonal).")
+    @Option(names = "--blend", paramLabel = "MODE", converter = BlendConverter.class,
+            description = "linear (blend positions) or rigid (blend the bones' rotations and translations, "
+                    + "so bent joints do not collapse) (default: ${DEFAULT-VALUE}).", defaultValue = "linear")
+    BlendMode blend;
+
+    @Option(names = "--sigma", paramLabel = "PX", description = "Gaussian sigma in pixels (default: 3%% of the diagonal of the box around the rig's bones).")
     Double sigma;
 
     @Option(names = "--cell", paramLabel = "PX", description = "Canvas square size in pixels (default: ${DEFAULT-VALUE}).",
@@ -34,7 +46,7 @@ public final class CharacterOptions {
     boolean noTrim;
 
     BindSettings settings() {
-        return new BindSettings(skinning, sigma == null ? Double.NaN : sigma, cell, !noTrim);
+        return new BindSettings(skinning, sigma == null ? Double.NaN : sigma, cell, !noTrim, blend);
     }
 
     Path imagePath() {
@@ -48,10 +60,10 @@ public final class CharacterOptions {
     /** Loads the picture and rig and binds them. @throws org.posegen.io.InputException for bad files */
     RiggedCharacter load() {
         if (!(cell > 0)) {
-            throw new picocli.CommandLine.ParameterException(new picocli.CommandLine(this), "--cell must be positive, got " + cell);
+            throw new picocli.CommandLine.ParameterException(command.commandLine(), "--cell must be positive, got " + cell);
         }
         if (sigma != null && !(sigma > 0)) {
-            throw new picocli.CommandLine.ParameterException(new picocli.CommandLine(this), "--sigma must be positive, got " + sigma);
+            throw new picocli.CommandLine.ParameterException(command.commandLine(), "--sigma must be positive, got " + sigma);
         }
         var picture = PictureIO.read(imagePath());
         var skeleton = RigIO.read(rigPath());
@@ -68,6 +80,18 @@ public final class CharacterOptions {
         public SkinningMethod convert(String value) {
             try {
                 return SkinningMethod.parse(value);
+            } catch (IllegalArgumentException e) {
+                throw new picocli.CommandLine.TypeConversionException(e.getMessage());
+            }
+        }
+    }
+
+    /** Parses --blend values. */
+    static final class BlendConverter implements picocli.CommandLine.ITypeConverter<BlendMode> {
+        @Override
+        public BlendMode convert(String value) {
+            try {
+                return BlendMode.parse(value);
             } catch (IllegalArgumentException e) {
                 throw new picocli.CommandLine.TypeConversionException(e.getMessage());
             }

@@ -48,6 +48,7 @@ final class RenderCommand implements Callable<Integer> {
         }
         BufferedImage img;
         try (OffscreenRenderer r = Rendering.open()) {
+            r.setTriangleOrder(c.triangleOrder()); // bones' draw orders decide what lies in front
             img = r.render(c.mesh(), c.picture(), output.style(c, new float[4 * c.rig().boneCount()]), output.scale);
         }
         AtomicFiles.writePng(out, img);

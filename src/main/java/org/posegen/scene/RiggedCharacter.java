@@ -8,7 +8,9 @@ import org.posegen.mesh.CanvasMesh;
 import org.posegen.skeleton.Pose;
 import org.posegen.skeleton.Skeleton;
 import org.posegen.skeleton.SkeletonData;
+import org.posegen.skinning.BlendMode;
 import org.posegen.skinning.Deformer;
+import org.posegen.skinning.DrawOrder;
 import org.posegen.skinning.Influences;
 import org.posegen.skinning.SkinningService;
 import org.posegen.skinning.Weights;
@@ -20,39 +22,43 @@ import org.posegen.skinning.Weights;
 public final class RiggedCharacter {
     private final BufferedImage picture;
     private final SkeletonData rig;
-    private final BindSettings settings;
+    private BindSettings settings;
     private final double sigma;
+    private final byte[] alphaMask;
     private final CanvasMesh mesh;
     private final Skeleton skeleton;
     private final Deformer deformer;
     private Weights weights;
     private Influences influences;
+    private int[] triangleOrder;
 
-    private RiggedCharacter(BufferedImage picture, SkeletonData rig, BindSettings settings, CanvasMesh mesh, Weights weights) {
+    private RiggedCharacter(BufferedImage picture, byte[] alphaMask, SkeletonData rig, BindSettings settings,
+                            CanvasMesh mesh, Weights weights) {
         this.picture = picture;
+        this.alphaMask = alphaMask != null ? alphaMask : PictureIO.alphaMask(picture);
         this.rig = rig;
         this.settings = settings;
         this.sigma = Double.isNaN(settings.sigma()) ? SkinningService.defaultSigma(rig) : settings.sigma();
         this.mesh = mesh;
         this.skeleton = new Skeleton(rig);
-        this.deformer = new Deformer(rig.boneCount());
-        setWeights(weights != null ? weights : SkinningService.compute(mesh, rig, settings.method(), sigma));
+        this.deformer = new Deformer(rig.boneCount(), settings.blend());
+        setWeights(weights != null ? weights : SkinningService.compute(mesh, rig, settings.method(), sigma, this.alphaMask));
     }
 
     /** Meshes {@code picture} and binds it to {@code rig}, in the rest pose. */
     public static RiggedCharacter bind(BufferedImage picture, SkeletonData rig, BindSettings settings) {
         BufferedImage argb = PictureIO.toArgb(picture);
-        byte[] mask = settings.trim() ? PictureIO.alphaMask(argb) : null;
-        CanvasMesh mesh = CanvasBuilder.build(argb.getWidth(), argb.getHeight(), settings.cell(), mask);
+        byte[] mask = PictureIO.alphaMask(argb);
+        CanvasMesh mesh = CanvasBuilder.build(argb.getWidth(), argb.getHeight(), settings.cell(), settings.trim() ? mask : null);
         if (mesh.vertexCount() == 0) {
             throw new IllegalArgumentException("the picture is fully transparent: nothing to mesh");
         }
-        return new RiggedCharacter(argb, rig, settings, mesh, null);
+        return new RiggedCharacter(argb, mask, rig, settings, mesh, null);
     }
 
     /** Binds with given weights instead of computing them (for restoring edited weights). */
     public static RiggedCharacter bind(BufferedImage picture, SkeletonData rig, BindSettings settings, CanvasMesh mesh, Weights weights) {
-        return new RiggedCharacter(PictureIO.toArgb(picture), rig, settings, mesh, weights);
+        return new RiggedCharacter(PictureIO.toArgb(picture), null, rig, settings, mesh, weights);
     }
 
     public BufferedImage picture() {
@@ -65,6 +71,18 @@ public final class RiggedCharacter {
 
     public BindSettings settings() {
         return settings;
+    }
+
+    /** The picture's alpha, one byte per pixel row by row (what contour skinning measures in); do not modify. */
+    public byte[] alphaMask() {
+        return alphaMask;
+    }
+
+    /** Switches how bone motions are blended (the settings follow) and re-deforms. */
+    public void setBlendMode(BlendMode mode) {
+        settings = settings.withBlend(mode);
+        deformer.setMode(mode);
+        deform();
     }
 
     /** The sigma in pixels in use (the rig's default when the settings left it open). */
@@ -93,7 +111,16 @@ public final class RiggedCharacter {
         }
         this.weights = w;
         this.influences = Influences.of(w);
+        this.triangleOrder = DrawOrder.triangleOrder(mesh.triangles(), w, rig);
         deform();
+    }
+
+    /**
+     * Triangle numbers in drawing order by the rig's bone draw orders (see {@link DrawOrder}), for
+     * the renderer's {@code setTriangleOrder}; recomputed by {@link #setWeights}. Do not modify.
+     */
+    public int[] triangleOrder() {
+        return triangleOrder;
     }
 
     public Influences influences() {

@@ -7,7 +7,9 @@ public enum SkinningMethod {
     /** Each vertex fully bound to its nearest bone (thesis variant A). */
     BINARY,
     /** Gaussian of the straight-line distance to each bone, normalised per vertex (thesis variant B). */
-    GAUSSIAN;
+    GAUSSIAN,
+    /** Gaussian of the distance measured inside the picture's opaque area, so separated parts do not pull each other. */
+    CONTOUR;
 
     /** The lower-case name used on the command line and in files. */
     public String id() {
@@ -21,6 +23,6 @@ public enum SkinningMethod {
                 return m;
             }
         }
-        throw new IllegalArgumentException("unknown skinning method '" + s + "' (known: binary, gaussian)");
+        throw new IllegalArgumentException("unknown skinning method '" + s + "' (known: binary, gaussian, contour)");
     }
 }

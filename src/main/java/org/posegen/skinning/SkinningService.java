@@ -17,7 +17,7 @@ public final class SkinningService {
     /** Vertices per parallel task. */
     private static final int CHUNK = 4096;
     /** A Gaussian term this many natural-log units below the largest one is below 1e-26 of it: 0. */
-    private static final double LOG_CUTOFF = 60;
+    static final double LOG_CUTOFF = 60;
 
     private SkinningService() {
     }
@@ -31,12 +31,39 @@ public final class SkinningService {
         return Math.max(1.0, DEFAULT_SIGMA_FRACTION * Math.hypot(r[2] - r[0], r[3] - r[1]));
     }
 
-    /** Computes weights with the given method; {@code sigma} (pixels) is used by gaussian only. */
+    /**
+     * Computes weights with the given method; {@code sigma} (pixels) is used by gaussian and contour.
+     * Contour without a picture treats the whole picture as opaque; prefer the overload with the mask.
+     */
     public static Weights compute(CanvasMesh mesh, SkeletonData skeleton, SkinningMethod method, double sigma) {
+        return compute(mesh, skeleton, method, sigma, null);
+    }
+
+    /**
+     * Computes weights with the given method; {@code sigma} (pixels) is used by gaussian and contour,
+     * {@code alphaMask} (the picture's alpha, row by row, as {@code PictureIO.alphaMask} gives it; null
+     * = all opaque) by contour only.
+     */
+    public static Weights compute(CanvasMesh mesh, SkeletonData skeleton, SkinningMethod method, double sigma,
+                                  byte[] alphaMask) {
         return switch (method) {
             case BINARY -> binary(mesh, skeleton);
             case GAUSSIAN -> gaussian(mesh, skeleton, sigma);
+            case CONTOUR -> contour(mesh, skeleton, sigma, alphaMask);
         };
+    }
+
+    /**
+     * The contour variant: the Gaussian of {@link #gaussian} (same sigma, same reach) of the distance
+     * from each bone measured along paths inside the picture's opaque area, on the picture's pixels.
+     * A vertex no path reaches from a bone gets 0 for it; one reached by no bone goes to its nearest
+     * bone by straight distance.
+     *
+     * @param alphaMask the picture's alpha, {@code pictureWidth * pictureHeight} values row by row, or
+     *                  null to treat every pixel as opaque (then it equals gaussian up to the grid)
+     */
+    public static Weights contour(CanvasMesh mesh, SkeletonData skeleton, double sigma, byte[] alphaMask) {
+        return ContourSkinning.compute(mesh, skeleton, sigma, alphaMask);
     }
 
     /** Variant A: every vertex fully bound to its nearest bone (the first in rig order on a tie). */

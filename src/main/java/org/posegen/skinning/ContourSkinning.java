@@ -1,0 +1,178 @@
+package org.posegen.skinning;
+
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.stream.IntStream;
+
+import org.posegen.math.Geometry;
+import org.posegen.mesh.CanvasMesh;
+import org.posegen.skeleton.SkeletonData;
+
+/**
+ * The contour variant: the Gaussian weighting of {@link SkinningService#gaussian}, but of the
+ * distance measured inside the picture's opaque area ({@link GridGeodesic} on a {@link ShapeGrid})
+ * instead of straight across the background, so a bone cannot pull a part the picture separates
+ * from its own (one leg from the other, the torso from a raised arm).
+ *
+ * <p>A vertex takes its distance from the opaque cells around it (the up to four whose centres
+ * surround it) plus its offset to their centres; a vertex over transparent pixels (the rim of a
+ * trimmed mesh, the background of an untrimmed one) takes it from the nearest opaque cell instead,
+ * so it follows the part next to it. Each bone's run stops at {@code sigma * reach * sqrt(120)},
+ * where its Gaussian is below {@code e^-60} of one at distance 0; a vertex no bone reaches (an
+ * island without a bone, or farther than that from every bone) falls back to its nearest bone by
+ * straight distance. Bones are spread over the cores, one scratch grid per worker.
+ */
+final class ContourSkinning {
+    /** Anchor cells per vertex. */
+    private static final int ANCHORS = 4;
+
+    private ContourSkinning() {
+    }
+
+    /** Contour weights; see the class comment. {@code alphaMask} null treats the whole picture as opaque. */
+    static Weights compute(CanvasMesh mesh, SkeletonData skeleton, double sigma, byte[] alphaMask) {
+        if (!(sigma > 0) || Double.isInfinite(sigma)) {
+            throw new IllegalArgumentException("sigma must be a positive number of pixels, got " + sigma);
+        }
+        ShapeGrid grid = ShapeGrid.of(mesh.pictureWidth(), mesh.pictureHeight(), alphaMask);
+        int n = mesh.vertexCount();
+        int nb = skeleton.boneCount();
+        int[] anchorCell = new int[ANCHORS * n];
+        float[] anchorOffset = new float[ANCHORS * n];
+        anchor(mesh.restPositions(), grid, anchorCell, anchorOffset);
+
+        double[] seg = SkinningService.segments(skeleton);
+        double[] s = new double[nb];
+        for (int b = 0; b < nb; b++) {
+            s[b] = sigma * skeleton.bone(b).reach();
+        }
+        // out first holds each vertex's distance to each bone (+Inf = unreachable), then its weights.
+        float[] out = new float[n * nb];
+        int workers = Math.max(1, Math.min(nb, Runtime.getRuntime().availableProcessors()));
+        AtomicInteger next = new AtomicInteger();
+        IntStream.range(0, workers).parallel().forEach(worker -> {
+            GridGeodesic geodesic = new GridGeodesic(grid);
+            for (int b = next.getAndIncrement(); b < nb; b = next.getAndIncrement()) {
+                double limit = s[b] * Math.sqrt(2 * SkinningService.LOG_CUTOFF);
+                boolean reached = geodesic.run(seg[4 * b], seg[4 * b + 1], seg[4 * b + 2], seg[4 * b + 3], limit);
+                sample(reached ? geodesic.distances() : null, anchorCell, anchorOffset, out, nb, b);
+            }
+        });
+
+        double[] logNorm = new double[nb];
+        double[] inv2s2 = new double[nb];
+        for (int b = 0; b < nb; b++) {
+            logNorm[b] = -Math.log(s[b]);
+            inv2s2[b] = 1.0 / (2 * s[b] * s[b]);
+        }
+        float[] rest = mesh.restPositions();
+        SkinningService.forChunks(n, (from, to) -> {
+            double[] logs = new double[nb];
+            for (int v = from; v < to; v++) {
+                int o = v * nb;
+                double max = Double.NEGATIVE_INFINITY;
+                for (int b = 0; b < nb; b++) {
+                    double d = out[o + b];
+                    double l = d == Double.POSITIVE_INFINITY ? Double.NEGATIVE_INFINITY : logNorm[b] - d * d * inv2s2[b];
+                    logs[b] = l;
+                    if (l > max) {
+                        max = l;
+                    }
+                }
+                if (max == Double.NEGATIVE_INFINITY) {
+                    for (int b = 0; b < nb; b++) {
+                        out[o + b] = 0;
+                    }
+                    out[o + nearestBone(rest[2 * v], rest[2 * v + 1], seg, nb)] = 1;
+                    continue;
+                }
+                double sum = 0;
+                for (int b = 0; b < nb; b++) {
+                    double e = logs[b] - max;
+                    double w = e < -SkinningService.LOG_CUTOFF ? 0 : Math.exp(e);
+                    logs[b] = w;
+                    sum += w;
+                }
+                double inv = 1.0 / sum; // sum >= 1: the largest term is exp(0)
+                for (int b = 0; b < nb; b++) {
+                    out[o + b] = (float) (logs[b] * inv);
+                }
+            }
+        });
+        return new Weights(n, nb, out);
+    }
+
+    /**
+     * Finds each vertex's anchor cells: the opaque ones among the four whose centres surround it,
+     * else the nearest opaque cell; unused slots hold -1. Offsets are picture pixels to the centre.
+     */
+    private static void anchor(float[] rest, ShapeGrid grid, int[] cell, float[] offset) {
+        int n = rest.length / 2;
+        int f = grid.factor;
+        int[] nearest = null;
+        for (int v = 0; v < n; v++) {
+            double x = rest[2 * v], y = rest[2 * v + 1];
+            int cx0 = (int) Math.floor(x / f - 0.5), cy0 = (int) Math.floor(y / f - 0.5);
+            int k = ANCHORS * v;
+            int found = 0;
+            for (int dy = 0; dy <= 1; dy++) {
+                int cy = cy0 + dy;
+                for (int dx = 0; dx <= 1; dx++) {
+                    int cx = cx0 + dx;
+                    if (cx < 0 || cy < 0 || cx >= grid.width || cy >= grid.height) {
+                        continue;
+                    }
+                    int i = grid.index(cx, cy);
+                    if (grid.opaque[i]) {
+                        cell[k + found] = i;
+                        offset[k + found] = (float) Math.hypot(x - (cx + 0.5) * f, y - (cy + 0.5) * f);
+                        found++;
+                    }
+                }
+            }
+            if (found == 0 && grid.opaqueCount > 0) {
+                if (nearest == null) {
+                    nearest = grid.nearestOpaque();
+                }
+                int cx = Math.min(grid.width - 1, Math.max(0, (int) Math.floor(x / f)));
+                int cy = Math.min(grid.height - 1, Math.max(0, (int) Math.floor(y / f)));
+                int site = nearest[grid.index(cx, cy)];
+                cell[k] = site;
+                offset[k] = (float) Math.hypot(x - grid.centreX(site), y - grid.centreY(site));
+                found = 1;
+            }
+            for (int j = found; j < ANCHORS; j++) {
+                cell[k + j] = -1;
+            }
+        }
+    }
+
+    /** Writes bone {@code b}'s distance of every vertex into column b of {@code out}. */
+    private static void sample(float[] dist, int[] cell, float[] offset, float[] out, int nb, int b) {
+        int n = cell.length / ANCHORS;
+        for (int v = 0; v < n; v++) {
+            float best = Float.POSITIVE_INFINITY;
+            if (dist != null) {
+                for (int k = ANCHORS * v, end = k + ANCHORS; k < end && cell[k] >= 0; k++) {
+                    float d = dist[cell[k]] + offset[k];
+                    if (d < best) {
+                        best = d;
+                    }
+                }
+            }
+            out[v * nb + b] = best;
+        }
+    }
+
+    private static int nearestBone(double px, double py, double[] seg, int nb) {
+        int best = 0;
+        double bestD = Double.MAX_VALUE;
+        for (int b = 0; b < nb; b++) {
+            double d = Geometry.pointSegmentDistanceSq(px, py, seg[4 * b], seg[4 * b + 1], seg[4 * b + 2], seg[4 * b + 3]);
+            if (d < bestD) {
+                bestD = d;
+                best = b;
+            }
+        }
+        return best;
+    }
+}
