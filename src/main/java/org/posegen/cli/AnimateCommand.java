@@ -58,6 +58,7 @@ final class AnimateCommand implements Callable<Integer> {
         Pose fromPose = from == null ? null : RenderCommand.loadPose(from);
         Pose toPose = RenderCommand.loadPose(to);
         RiggedCharacter c = character.load();
+        output.checkOutputSize(spec, c.picture().getWidth(), c.picture().getHeight());
         if (fromPose != null) {
             RenderCommand.applyPose(c, fromPose, from);
         }

@@ -61,34 +61,33 @@ final class BenchCommand implements Callable<Integer> {
         Pose a = new Pose("a", Map.of("upper_arm_r", 60.0, "lower_arm_r", 100.0, "upper_arm_l", 200.0, "upper_leg_l", 250.0));
         Pose b = new Pose("b", Map.of("upper_arm_r", 300.0, "lower_arm_r", 330.0, "upper_arm_l", 120.0, "upper_leg_l", 290.0));
         double[] pa = a.resolve(rig), pb = b.resolve(rig);
-        List<String> lines = new ArrayList<>();
         OffscreenRenderer renderer = !noRender && GlSupport.isAvailable() ? new OffscreenRenderer() : null;
         try {
             for (int[] g : GRIDS) {
                 int tris = 2 * g[0] * g[1];
-                emit(lines, Timing.line("canvas", tris, nb, Timing.measure(warmup, runs,
+                emit(Timing.line("canvas", tris, nb, Timing.measure(warmup, runs,
                         () -> CanvasBuilder.build(WIDTH, HEIGHT, g[0], g[1], null))));
                 CanvasMesh mesh = CanvasBuilder.build(WIDTH, HEIGHT, g[0], g[1], null);
-                emit(lines, Timing.line("skin-binary", tris, nb, Timing.measure(warmup, runs,
+                emit(Timing.line("skin-binary", tris, nb, Timing.measure(warmup, runs,
                         () -> SkinningService.binary(mesh, rig))));
                 double sigma = SkinningService.defaultSigma(rig);
-                emit(lines, Timing.line("skin-gaussian", tris, nb, Timing.measure(warmup, runs,
+                emit(Timing.line("skin-gaussian", tris, nb, Timing.measure(warmup, runs,
                         () -> SkinningService.gaussian(mesh, rig, sigma))));
-                emit(lines, Timing.line("skin-contour", tris, nb, Timing.measure(warmup, runs,
+                emit(Timing.line("skin-contour", tris, nb, Timing.measure(warmup, runs,
                         () -> SkinningService.contour(mesh, rig, sigma, mask))));
                 Weights w = SkinningService.gaussian(mesh, rig, sigma);
                 Influences inf = Influences.of(w);
                 Skeleton sk = new Skeleton(rig);
                 Deformer def = new Deformer(nb);
                 boolean[] flip = {false};
-                emit(lines, Timing.line("pose", tris, nb, Timing.measure(warmup, runs, () -> {
+                emit(Timing.line("pose", tris, nb, Timing.measure(warmup, runs, () -> {
                     sk.setAngles(flip[0] ? pa : pb);
                     flip[0] = !flip[0];
                     def.deform(mesh, inf, sk);
                 })));
                 if (renderer != null) {
                     RenderStyle style = new RenderStyle();
-                    emit(lines, Timing.line("render", tris, nb, Timing.measure(warmup, runs, () -> {
+                    emit(Timing.line("render", tris, nb, Timing.measure(warmup, runs, () -> {
                         sk.setAngles(flip[0] ? pa : pb);
                         flip[0] = !flip[0];
                         def.deform(mesh, inf, sk);
@@ -107,8 +106,7 @@ final class BenchCommand implements Callable<Integer> {
         return 0;
     }
 
-    private static void emit(List<String> lines, String line) {
-        lines.add(line);
+    private static void emit(String line) {
         System.out.println(line);
         System.out.flush();
     }

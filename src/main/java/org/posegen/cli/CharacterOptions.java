@@ -10,8 +10,10 @@ import org.posegen.scene.BindSettings;
 import org.posegen.scene.RiggedCharacter;
 import org.posegen.skinning.BlendMode;
 import org.posegen.skinning.SkinningMethod;
+import org.posegen.skinning.SkinningService;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.Spec;
 
 /** The options every command that binds a picture to a rig shares. */
@@ -59,13 +61,19 @@ public final class CharacterOptions {
 
     /** Loads the picture and rig and binds them. @throws org.posegen.io.InputException for bad files */
     RiggedCharacter load() {
-        if (!(cell > 0)) {
-            throw new picocli.CommandLine.ParameterException(command.commandLine(), "--cell must be positive, got " + cell);
+        if (!(cell > 0) || Double.isInfinite(cell)) {
+            throw new ParameterException(command.commandLine(), "--cell must be a positive number of pixels, got " + cell);
         }
-        if (sigma != null && !(sigma > 0)) {
-            throw new picocli.CommandLine.ParameterException(command.commandLine(), "--sigma must be positive, got " + sigma);
+        if (sigma != null && !(sigma >= SkinningService.MIN_SIGMA && sigma <= SkinningService.MAX_SIGMA)) {
+            throw new ParameterException(command.commandLine(), "--sigma must be between " + SkinningService.MIN_SIGMA
+                    + " and " + (long) SkinningService.MAX_SIGMA + " pixels, got " + sigma);
         }
         var picture = PictureIO.read(imagePath());
+        try {
+            CanvasBuilder.checkGrid(picture.getWidth(), picture.getHeight(), cell);
+        } catch (IllegalArgumentException e) {
+            throw new ParameterException(command.commandLine(), "--cell: " + e.getMessage());
+        }
         var skeleton = RigIO.read(rigPath());
         try {
             return RiggedCharacter.bind(picture, skeleton, settings());

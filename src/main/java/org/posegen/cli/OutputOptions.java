@@ -22,6 +22,19 @@ public final class OutputOptions {
         return new RenderStyle().showBones(bones).showWireframe(wireframe).boneSegments(segments);
     }
 
+    /** Most output pixels per side. */
+    static final int MAX_OUTPUT_SIDE = 16384;
+
+    /** Checks that the picture at --scale gives an output of 1 to {@value #MAX_OUTPUT_SIDE} pixels per side. */
+    void checkOutputSize(picocli.CommandLine.Model.CommandSpec spec, int width, int height) {
+        long w = Math.round(width * scale), h = Math.round(height * scale);
+        if (w < 1 || h < 1 || w > MAX_OUTPUT_SIDE || h > MAX_OUTPUT_SIDE) {
+            throw new picocli.CommandLine.ParameterException(spec.commandLine(), "--scale " + scale + " makes a "
+                    + w + "x" + h + " picture of the " + width + "x" + height + " one; each side must be 1 to "
+                    + MAX_OUTPUT_SIDE + " pixels");
+        }
+    }
+
     void validate(picocli.CommandLine.Model.CommandSpec spec) {
         if (!(scale > 0) || scale > 16) {
             throw new picocli.CommandLine.ParameterException(spec.commandLine(), "--scale must be in (0, 16], got " + scale);

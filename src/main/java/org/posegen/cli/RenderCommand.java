@@ -43,6 +43,7 @@ final class RenderCommand implements Callable<Integer> {
         output.validate(spec);
         Pose p = pose == null ? null : loadPose(pose);
         RiggedCharacter c = character.load();
+        output.checkOutputSize(spec, c.picture().getWidth(), c.picture().getHeight());
         if (p != null) {
             applyPose(c, p, pose);
         }

@@ -35,7 +35,7 @@ final class WeightsCommand implements Callable<Integer> {
             BufferedWriter wr = new BufferedWriter(new OutputStreamWriter(stream, StandardCharsets.UTF_8), 1 << 16);
             StringBuilder sb = new StringBuilder("vertex,x,y");
             for (int b = 0; b < rig.boneCount(); b++) {
-                sb.append(',').append(rig.bone(b).name());
+                sb.append(',').append(csvField(rig.bone(b).name()));
             }
             wr.write(sb.append('\n').toString());
             for (int v = 0; v < w.vertexCount(); v++) {
@@ -57,5 +57,13 @@ final class WeightsCommand implements Callable<Integer> {
         System.out.println("wrote " + out + " (" + w.vertexCount() + " vertices x " + rig.boneCount() + " bones, "
                 + c.settings().method().id() + ", sigma " + String.format(java.util.Locale.ROOT, "%.2f", c.sigma()) + " px)");
         return 0;
+    }
+
+    /** A CSV field as RFC 4180 writes it: quoted, with quotes doubled, when it holds a comma, quote or line break. */
+    static String csvField(String s) {
+        if (s.indexOf(',') < 0 && s.indexOf('"') < 0 && s.indexOf('\n') < 0 && s.indexOf('\r') < 0) {
+            return s;
+        }
+        return '"' + s.replace("\"", "\"\"") + '"';
     }
 }

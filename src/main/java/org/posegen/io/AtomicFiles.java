@@ -8,6 +8,9 @@ import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.nio.file.attribute.PosixFilePermission;
+import java.nio.file.attribute.PosixFilePermissions;
+import java.util.Set;
 
 import javax.imageio.ImageIO;
 
@@ -24,9 +27,25 @@ public final class AtomicFiles {
         void writeTo(OutputStream out) throws IOException;
     }
 
-    /** Writes {@code content} to {@code target} atomically. */
+    /** Permissions of a new file: read for everyone, write for the owner (what a plain create gives under umask 022). */
+    private static final Set<PosixFilePermission> NEW_FILE = PosixFilePermissions.fromString("rw-r--r--");
+
+    /**
+     * Writes {@code content} to {@code target} atomically. A target that is a symbolic link is written
+     * through (the file it points to is replaced, the link kept); an existing file keeps its permissions.
+     */
     public static void write(Path target, Content content) {
         Path abs = target.toAbsolutePath();
+        if (Files.isSymbolicLink(abs)) {
+            try {
+                abs = abs.toRealPath();
+            } catch (IOException e) {
+                throw new InputException(target, "cannot write: the link points nowhere (" + e.getMessage() + ")", e);
+            }
+        }
+        if (Files.exists(abs) && !Files.isRegularFile(abs) && !Files.isDirectory(abs)) {
+            throw new InputException(target, "cannot write: not a regular file");
+        }
         Path dir = abs.getParent();
         if (Files.isDirectory(abs)) {
             throw new InputException(target, "cannot write: it is a folder");
@@ -40,6 +59,7 @@ public final class AtomicFiles {
             try (OutputStream out = Files.newOutputStream(tmp)) {
                 content.writeTo(out);
             }
+            setPermissions(tmp, abs);
             try {
                 Files.move(tmp, abs, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
             } catch (AtomicMoveNotSupportedException e) {
@@ -49,7 +69,9 @@ public final class AtomicFiles {
         } catch (AccessDeniedException e) {
             throw new InputException(target, "cannot write: permission denied", e);
         } catch (IOException e) {
-            throw new InputException(target, "cannot write (" + e.getMessage() + ")", e);
+            String why = e.getMessage() == null || (tmp != null && e.getMessage().contains(tmp.getFileName().toString()))
+                    ? e.getClass().getSimpleName() : e.getMessage();
+            throw new InputException(target, "cannot write (" + why + ")", e);
         } finally {
             if (tmp != null) {
                 try {
@@ -59,6 +81,14 @@ public final class AtomicFiles {
                 }
             }
         }
+    }
+
+    /** Gives the temporary file the target's permissions, or those of a new file. */
+    private static void setPermissions(Path tmp, Path target) throws IOException {
+        if (!Files.getFileStore(tmp).supportsFileAttributeView("posix")) {
+            return;
+        }
+        Files.setPosixFilePermissions(tmp, Files.exists(target) ? Files.getPosixFilePermissions(target) : NEW_FILE);
     }
 
     /** Writes bytes atomically. */

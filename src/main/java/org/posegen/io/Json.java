@@ -21,6 +21,7 @@ public final class Json {
 
     static final ObjectMapper MAPPER = JsonMapper.builder()
             .enable(StreamReadFeature.STRICT_DUPLICATE_DETECTION)
+            .enable(com.fasterxml.jackson.databind.DeserializationFeature.FAIL_ON_TRAILING_TOKENS)
             .enable(SerializationFeature.INDENT_OUTPUT)
             .build();
 
@@ -74,6 +75,16 @@ public final class Json {
             throw new InputException(file, context + "missing field \"" + name + "\"");
         }
         return n;
+    }
+
+    /** Refuses fields of {@code obj} outside {@code known}, naming the first stranger. */
+    static void onlyFields(Path file, JsonNode obj, java.util.Collection<String> known, String context) {
+        for (java.util.Iterator<String> it = obj.fieldNames(); it.hasNext(); ) {
+            String f = it.next();
+            if (!known.contains(f)) {
+                throw new InputException(file, context + "unknown field \"" + f + "\" (known: " + String.join(", ", known) + ")");
+            }
+        }
     }
 
     /** A [x, y] pair of finite numbers. */

@@ -32,6 +32,7 @@ public final class PoseIO {
         if (!root.isObject()) {
             throw new InputException(file, "a pose must be a JSON object with \"name\" and \"angles\"");
         }
+        Json.onlyFields(file, root, List.of("name", "angles"), "");
         JsonNode nameNode = root.get("name");
         String name = nameNode == null || nameNode.isNull() ? RigIO.defaultName(file) : nameNode.asText();
         JsonNode angles = Json.field(file, root, "angles", "");
@@ -70,6 +71,9 @@ public final class PoseIO {
         Path p = Path.of(nameOrPath);
         if (Files.isRegularFile(p)) {
             return p;
+        }
+        if (Files.isDirectory(p)) {
+            throw new InputException(p, "is a folder, not a pose file");
         }
         if (!nameOrPath.contains("/") && !nameOrPath.endsWith(".json")) {
             for (Path dir : folders) {

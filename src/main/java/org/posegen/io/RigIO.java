@@ -2,9 +2,7 @@ package org.posegen.io;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.Iterator;
 import java.util.List;
-import java.util.Set;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ArrayNode;
@@ -21,7 +19,8 @@ import org.posegen.skeleton.SkeletonException;
  * (draw order, larger in front; default its position in the list).
  */
 public final class RigIO {
-    private static final Set<String> BONE_FIELDS = Set.of("name", "parent", "start", "end", "reach", "order");
+    private static final List<String> BONE_FIELDS = List.of("name", "parent", "start", "end", "reach", "order");
+    private static final List<String> RIG_FIELDS = List.of("name", "bones");
 
     private RigIO() {
     }
@@ -36,6 +35,7 @@ public final class RigIO {
         if (!root.isObject()) {
             throw new InputException(file, "a rig must be a JSON object with \"name\" and \"bones\"");
         }
+        Json.onlyFields(file, root, RIG_FIELDS, "");
         JsonNode nameNode = root.get("name");
         String name = nameNode == null || nameNode.isNull() ? defaultName(file) : nameNode.asText();
         JsonNode bones = Json.field(file, root, "bones", "");
@@ -55,12 +55,7 @@ public final class RigIO {
             }
             String boneName = bn.asText();
             String ctx = "bone '" + boneName + "': ";
-            for (Iterator<String> it = b.fieldNames(); it.hasNext(); ) {
-                String f = it.next();
-                if (!BONE_FIELDS.contains(f)) {
-                    throw new InputException(file, ctx + "unknown field \"" + f + "\" (known: " + String.join(", ", BONE_FIELDS) + ")");
-                }
-            }
+            Json.onlyFields(file, b, BONE_FIELDS, ctx);
             JsonNode pn = b.get("parent");
             String parent = pn == null || pn.isNull() ? null : pn.asText();
             double[] s = Json.point(file, Json.field(file, b, "start", ctx), ctx + "\"start\"");

@@ -163,6 +163,9 @@ public final class WeightsIO {
                     if (!(x > 0 && x <= 1)) {
                         throw new InputException(file, ctx + "vertex " + v + " has weight " + x + ", outside (0, 1]");
                     }
+                    if (w[v * nb + column[i]] != 0) {
+                        throw new InputException(file, ctx + "vertex " + v + " lists bone number " + i + " twice");
+                    }
                     w[v * nb + column[i]] = x;
                     sum += x;
                 }

@@ -12,12 +12,30 @@ public final class CanvasBuilder {
     private CanvasBuilder() {
     }
 
-    /** Grid columns for a picture width and cell size: the nearest whole count, at least 1. */
-    public static int columnsFor(int pictureWidth, double cell) {
-        if (!(cell > 0)) {
-            throw new IllegalArgumentException("cell size must be positive, got " + cell);
+    /** Most vertices a canvas may have (about 4 million: a 2048 x 2048 grid). */
+    public static final long MAX_VERTICES = 1L << 22;
+
+    /**
+     * Grid columns (or rows) for a picture side and cell size: the nearest whole count, at least 1.
+     *
+     * @throws IllegalArgumentException for a cell size that is not a positive finite number, or so
+     *                                  small that the grid would exceed {@link #MAX_VERTICES}
+     */
+    public static int columnsFor(int pictureSide, double cell) {
+        if (!(cell > 0) || Double.isInfinite(cell)) {
+            throw new IllegalArgumentException("cell size must be a positive number of pixels, got " + cell);
         }
-        return Math.max(1, (int) Math.round(pictureWidth / cell));
+        double n = Math.max(1, Math.rint(pictureSide / cell));
+        if (n + 1 > MAX_VERTICES) {
+            throw tooFine(cell, n, 1);
+        }
+        return (int) n;
+    }
+
+    private static IllegalArgumentException tooFine(double cell, double columns, double rows) {
+        return new IllegalArgumentException(String.format(java.util.Locale.ROOT,
+                "cell size %s px is too small for this picture: %.0f x %.0f squares, more than %d vertices",
+                cell, columns, rows, MAX_VERTICES));
     }
 
     /**
@@ -27,7 +45,16 @@ public final class CanvasBuilder {
      *                  or null to keep every square
      */
     public static CanvasMesh build(int width, int height, double cell, byte[] alphaMask) {
+        checkGrid(width, height, cell);
         return build(width, height, columnsFor(width, cell), columnsFor(height, cell), alphaMask);
+    }
+
+    /** Checks that a cell size gives a grid of at most {@link #MAX_VERTICES} vertices over the picture. */
+    public static void checkGrid(int width, int height, double cell) {
+        int c = columnsFor(width, cell), r = columnsFor(height, cell);
+        if ((long) (c + 1) * (r + 1) > MAX_VERTICES) {
+            throw tooFine(cell, c, r);
+        }
     }
 
     /**
@@ -41,6 +68,10 @@ public final class CanvasBuilder {
         }
         if (columns <= 0 || rows <= 0) {
             throw new IllegalArgumentException("grid must have at least one square, got " + columns + "x" + rows);
+        }
+        if ((long) (columns + 1) * (rows + 1) > MAX_VERTICES) {
+            throw new IllegalArgumentException("grid of " + columns + "x" + rows + " squares has more than "
+                    + MAX_VERTICES + " vertices");
         }
         if (alphaMask != null && alphaMask.length != width * height) {
             throw new IllegalArgumentException("alpha mask has " + alphaMask.length + " values, needs " + width * height);

@@ -23,17 +23,26 @@ public final class PoseInterpolator {
         double[] to = probe.angles();
         delta = new double[from.length];
         for (int b = 0; b < from.length; b++) {
-            delta[b] = Angles.shortestRotation(from[b], to[b]);
+            // bones the target does not list ride along with their parents all the way
+            delta[b] = Double.isNaN(target[b]) ? Double.NaN : Angles.shortestRotation(from[b], to[b]);
         }
     }
 
-    /** Absolute angles (radians) at {@code t} in [0, 1]: 0 is the start pose, 1 the target pose. */
+    /**
+     * Absolute angles (radians) at {@code t} in [0, 1], for {@link Skeleton#setAngles}: 0 is the start
+     * pose, 1 the target pose; NaN for bones the target does not list, which keep their angle to their
+     * parent throughout.
+     */
     public double[] anglesAt(double t) {
-        double[] a = new double[from.length];
-        for (int b = 0; b < a.length; b++) {
-            a[b] = Angles.normalize(from[b] + t * delta[b]);
+        return anglesAt(t, new double[from.length]);
+    }
+
+    /** {@link #anglesAt(double)} into {@code out}, which is returned. */
+    public double[] anglesAt(double t, double[] out) {
+        for (int b = 0; b < out.length; b++) {
+            out[b] = Double.isNaN(delta[b]) ? Double.NaN : Angles.normalize(from[b] + t * delta[b]);
         }
-        return a;
+        return out;
     }
 
     /** Parameter of frame {@code k} (1-based) of {@code n}: frame 1 is the start, frame n the target. */

@@ -12,6 +12,10 @@ import java.util.Map;
  * run; poses are applied in that order, root to leaves.
  */
 public final class SkeletonData {
+    /** Largest bone coordinate accepted, in pixels either way. */
+    public static final double MAX_COORDINATE = 1e6;
+    /** Smallest and largest bone reach accepted. */
+    public static final double MIN_REACH = 0.01, MAX_REACH = 100;
     private final String name;
     private final BoneData[] bones;
     private final Map<String, Integer> indexByName;
@@ -107,16 +111,18 @@ public final class SkeletonData {
             }
             double[] c = {s.startX(), s.startY(), s.endX(), s.endY()};
             for (double v : c) {
-                if (!Double.isFinite(v)) {
-                    throw new SkeletonException(s.name(), "start and end must be finite numbers");
+                if (!(Math.abs(v) <= MAX_COORDINATE)) {
+                    throw new SkeletonException(s.name(), "start and end must be numbers within +-" + (long) MAX_COORDINATE
+                            + " pixels, got " + v);
                 }
             }
             if (s.startX() == s.endX() && s.startY() == s.endY()) {
                 throw new SkeletonException(s.name(), "zero length: start and end are the same point");
             }
             double reach = Double.isNaN(s.reach()) ? 1.0 : s.reach();
-            if (!(reach > 0) || Double.isInfinite(reach)) {
-                throw new SkeletonException(s.name(), "reach must be a positive number, got " + s.reach());
+            if (!(reach >= MIN_REACH && reach <= MAX_REACH)) {
+                throw new SkeletonException(s.name(), "reach must be between " + MIN_REACH + " and " + MAX_REACH
+                        + ", got " + s.reach());
             }
             int order = s.order() == null ? i : s.order();
             bones[i] = new BoneData(s.name(), parent, s.startX(), s.startY(), s.endX(), s.endY(), reach, order);

@@ -3,7 +3,6 @@ package org.posegen.skinning;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.stream.IntStream;
 
-import org.posegen.math.Geometry;
 import org.posegen.mesh.CanvasMesh;
 import org.posegen.skeleton.SkeletonData;
 
@@ -30,9 +29,7 @@ final class ContourSkinning {
 
     /** Contour weights; see the class comment. {@code alphaMask} null treats the whole picture as opaque. */
     static Weights compute(CanvasMesh mesh, SkeletonData skeleton, double sigma, byte[] alphaMask) {
-        if (!(sigma > 0) || Double.isInfinite(sigma)) {
-            throw new IllegalArgumentException("sigma must be a positive number of pixels, got " + sigma);
-        }
+        SkinningService.checkSigma(sigma);
         ShapeGrid grid = ShapeGrid.of(mesh.pictureWidth(), mesh.pictureHeight(), alphaMask);
         int n = mesh.vertexCount();
         int nb = skeleton.boneCount();
@@ -69,33 +66,11 @@ final class ContourSkinning {
             double[] logs = new double[nb];
             for (int v = from; v < to; v++) {
                 int o = v * nb;
-                double max = Double.NEGATIVE_INFINITY;
                 for (int b = 0; b < nb; b++) {
                     double d = out[o + b];
-                    double l = d == Double.POSITIVE_INFINITY ? Double.NEGATIVE_INFINITY : logNorm[b] - d * d * inv2s2[b];
-                    logs[b] = l;
-                    if (l > max) {
-                        max = l;
-                    }
+                    logs[b] = d == Double.POSITIVE_INFINITY ? Double.NEGATIVE_INFINITY : logNorm[b] - d * d * inv2s2[b];
                 }
-                if (max == Double.NEGATIVE_INFINITY) {
-                    for (int b = 0; b < nb; b++) {
-                        out[o + b] = 0;
-                    }
-                    out[o + nearestBone(rest[2 * v], rest[2 * v + 1], seg, nb)] = 1;
-                    continue;
-                }
-                double sum = 0;
-                for (int b = 0; b < nb; b++) {
-                    double e = logs[b] - max;
-                    double w = e < -SkinningService.LOG_CUTOFF ? 0 : Math.exp(e);
-                    logs[b] = w;
-                    sum += w;
-                }
-                double inv = 1.0 / sum; // sum >= 1: the largest term is exp(0)
-                for (int b = 0; b < nb; b++) {
-                    out[o + b] = (float) (logs[b] * inv);
-                }
+                SkinningService.writeNormalized(logs, out, o, rest[2 * v], rest[2 * v + 1], seg);
             }
         });
         return new Weights(n, nb, out);
@@ -161,18 +136,5 @@ final class ContourSkinning {
             }
             out[v * nb + b] = best;
         }
-    }
-
-    private static int nearestBone(double px, double py, double[] seg, int nb) {
-        int best = 0;
-        double bestD = Double.MAX_VALUE;
-        for (int b = 0; b < nb; b++) {
-            double d = Geometry.pointSegmentDistanceSq(px, py, seg[4 * b], seg[4 * b + 1], seg[4 * b + 2], seg[4 * b + 3]);
-            if (d < bestD) {
-                bestD = d;
-                best = b;
-            }
-        }
-        return best;
     }
 }

@@ -95,7 +95,8 @@ public final class Deformer {
         for (int b = 0; b < nb; b++) {
             int o = 6 * b;
             // x' = R x + T with R = [[cos p, -sin p], [sin p, cos p]]: the real part is the half-angle
-            // rotor (c, s), the dual part (dx, dy) = T * rotor / 2.
+            // rotor (c, s) = cos(p/2) + sin(p/2) k, the dual part (dx, dy) = t q / 2 in the planar
+            // quaternion algebra (T turned by -p/2, halved), not the complex product T * (c, s).
             double half = 0.5 * Math.atan2(t[o + 3], t[o]);
             double c = Math.cos(half), s = Math.sin(half);
             double tx = t[o + 2], ty = t[o + 5];

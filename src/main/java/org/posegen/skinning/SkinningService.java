@@ -24,7 +24,7 @@ public final class SkinningService {
 
     /**
      * The default sigma in pixels: {@value #DEFAULT_SIGMA_FRACTION} of the diagonal of the box
-     * around all bones (about 25 px for a 600 px tall biped), at least 1 px.
+     * around all bones (about 25 px for the default 720 px tall character), at least 1 px.
      */
     public static double defaultSigma(SkeletonData skeleton) {
         double[] r = skeleton.bounds();
@@ -75,17 +75,7 @@ public final class SkinningService {
         float[] out = new float[n * nb];
         forChunks(n, (from, to) -> {
             for (int v = from; v < to; v++) {
-                double px = rest[2 * v], py = rest[2 * v + 1];
-                int best = 0;
-                double bestD = Double.MAX_VALUE;
-                for (int b = 0; b < nb; b++) {
-                    double d = Geometry.pointSegmentDistanceSq(px, py, seg[4 * b], seg[4 * b + 1], seg[4 * b + 2], seg[4 * b + 3]);
-                    if (d < bestD) {
-                        bestD = d;
-                        best = b;
-                    }
-                }
-                out[v * nb + best] = 1;
+                out[v * nb + nearestBone(rest[2 * v], rest[2 * v + 1], seg, -1)] = 1;
             }
         });
         return new Weights(n, nb, out);
@@ -98,9 +88,7 @@ public final class SkinningService {
      * terms are tiny the result tends to the nearest bone, as the exact formula does.
      */
     public static Weights gaussian(CanvasMesh mesh, SkeletonData skeleton, double sigma) {
-        if (!(sigma > 0) || Double.isInfinite(sigma)) {
-            throw new IllegalArgumentException("sigma must be a positive number of pixels, got " + sigma);
-        }
+        checkSigma(sigma);
         int n = mesh.vertexCount();
         int nb = skeleton.boneCount();
         double[] seg = segments(skeleton);
@@ -117,30 +105,78 @@ public final class SkinningService {
             double[] logs = new double[nb];
             for (int v = from; v < to; v++) {
                 double px = rest[2 * v], py = rest[2 * v + 1];
-                double max = -Double.MAX_VALUE;
                 for (int b = 0; b < nb; b++) {
                     double d2 = Geometry.pointSegmentDistanceSq(px, py, seg[4 * b], seg[4 * b + 1], seg[4 * b + 2], seg[4 * b + 3]);
-                    double l = logNorm[b] - d2 * inv2s2[b];
-                    logs[b] = l;
-                    if (l > max) {
-                        max = l;
-                    }
+                    logs[b] = logNorm[b] - d2 * inv2s2[b];
                 }
-                double sum = 0;
-                for (int b = 0; b < nb; b++) {
-                    double e = logs[b] - max;
-                    double w = e < -LOG_CUTOFF ? 0 : Math.exp(e);
-                    logs[b] = w;
-                    sum += w;
-                }
-                double inv = 1.0 / sum; // sum >= 1: the largest term is exp(0)
-                int o = v * nb;
-                for (int b = 0; b < nb; b++) {
-                    out[o + b] = (float) (logs[b] * inv);
-                }
+                writeNormalized(logs, out, v * nb, px, py, seg);
             }
         });
         return new Weights(n, nb, out);
+    }
+
+    /** Smallest and largest sigma accepted, in pixels. */
+    public static final double MIN_SIGMA = 1e-3, MAX_SIGMA = 1e6;
+
+    /** @throws IllegalArgumentException unless sigma is a number of pixels in [MIN_SIGMA, MAX_SIGMA] */
+    static void checkSigma(double sigma) {
+        if (!(sigma >= MIN_SIGMA && sigma <= MAX_SIGMA)) {
+            throw new IllegalArgumentException("sigma must be between " + MIN_SIGMA + " and " + (long) MAX_SIGMA
+                    + " pixels, got " + sigma);
+        }
+    }
+
+    /**
+     * Turns one vertex's log-weights ({@code nb} values, -Inf for "no weight") into normalised weights
+     * at {@code out[o..o+nb)}, relative to the largest term so nothing underflows to 0/0. A vertex with
+     * no finite log-weight goes wholly to its nearest bone by straight distance. Overwrites {@code logs}.
+     */
+    static void writeNormalized(double[] logs, float[] out, int o, double px, double py, double[] seg) {
+        int nb = seg.length / 4;
+        double max = Double.NEGATIVE_INFINITY;
+        for (int b = 0; b < nb; b++) {
+            if (logs[b] > max) {
+                max = logs[b];
+            }
+        }
+        if (max == Double.NEGATIVE_INFINITY || Double.isNaN(max) || max == Double.POSITIVE_INFINITY) {
+            for (int b = 0; b < nb; b++) {
+                out[o + b] = 0;
+            }
+            out[o + nearestBone(px, py, seg, -1)] = 1;
+            return;
+        }
+        double sum = 0;
+        for (int b = 0; b < nb; b++) {
+            double e = logs[b] - max;
+            double w = e < -LOG_CUTOFF || Double.isNaN(e) ? 0 : Math.exp(e);
+            logs[b] = w;
+            sum += w;
+        }
+        double inv = 1.0 / sum; // sum >= 1: the largest term is exp(0)
+        for (int b = 0; b < nb; b++) {
+            out[o + b] = (float) (logs[b] * inv);
+        }
+    }
+
+    /**
+     * The bone whose rest segment (x0 y0 x1 y1 per bone in {@code seg}) is nearest to (px, py), the
+     * first in rig order on a tie, leaving out bone {@code exclude} (-1 for none); 0 if none compares.
+     */
+    static int nearestBone(double px, double py, double[] seg, int exclude) {
+        int best = -1;
+        double bestD = Double.POSITIVE_INFINITY;
+        for (int b = 0, nb = seg.length / 4; b < nb; b++) {
+            if (b == exclude) {
+                continue;
+            }
+            double d = Geometry.pointSegmentDistanceSq(px, py, seg[4 * b], seg[4 * b + 1], seg[4 * b + 2], seg[4 * b + 3]);
+            if (d < bestD) {
+                bestD = d;
+                best = b;
+            }
+        }
+        return Math.max(best, 0);
     }
 
     /** Rest segments of all bones, x0 y0 x1 y1 per bone. */

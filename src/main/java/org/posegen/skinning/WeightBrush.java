@@ -222,20 +222,7 @@ public final class WeightBrush {
             }
             return;
         }
-        int best = -1;
-        double bestD = Double.MAX_VALUE;
-        double px = rest[2 * v], py = rest[2 * v + 1];
-        for (int b = 0; b < nb; b++) {
-            if (b == bone) {
-                continue;
-            }
-            double d = Geometry.pointSegmentDistanceSq(px, py, segments[4 * b], segments[4 * b + 1],
-                    segments[4 * b + 2], segments[4 * b + 3]);
-            if (d < bestD) {
-                bestD = d;
-                best = b;
-            }
-        }
+        int best = SkinningService.nearestBone(rest[2 * v], rest[2 * v + 1], segments, bone);
         share[best] = 1;
     }
 

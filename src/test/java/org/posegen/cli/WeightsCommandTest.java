@@ -59,4 +59,11 @@ class WeightsCommandTest {
             assertEquals(1, ones);
         }
     }
+
+    @Test
+    void boneNamesWithCommasAndQuotesAreQuotedInTheHeader() {
+        assertEquals("plain", WeightsCommand.csvField("plain"));
+        assertEquals("\"a,b\"", WeightsCommand.csvField("a,b"));
+        assertEquals("\"sp\"\"ine\"", WeightsCommand.csvField("sp\"ine"));
+    }
 }
