@@ -1,14 +1,20 @@
 package org.posegen.cli;
 
 import java.io.PrintWriter;
+import java.nio.file.Path;
 
+import org.posegen.editor.ui.EditorApp;
 import org.posegen.io.InputException;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
 
 /** The {@code posegen} command line. */
 @Command(name = "posegen", mixinStandardHelpOptions = true, version = "Posegen 0.1",
-        description = "Pose and animate a flat 2D character picture with a bone skeleton.",
+        description = {"Pose and animate a flat 2D character picture with a bone skeleton.",
+                "Without a subcommand, opens the editor: on the default character, or on PICTURE with the biped "
+                        + "placed over it, or on a PROJECT.posegen file."},
         subcommands = {RenderCommand.class, AnimateCommand.class, WeightsCommand.class, BenchCommand.class})
 public final class Main implements Runnable {
 
@@ -29,7 +35,14 @@ public final class Main implements Runnable {
             commandLine.getErr().flush();
             return 1;
         });
-        return cl.execute(args);
+        try {
+            return cl.execute(args);
+        } catch (OutOfMemoryError e) {
+            err.println("posegen: out of memory; use a larger --cell, a smaller picture, or give Java more memory"
+                    + " (POSEGEN_JAVA_OPTS=-Xmx8g)");
+            err.flush();
+            return 1;
+        }
     }
 
     /** One line for the user: our own messages as they are, anything else with its type. */
@@ -41,9 +54,23 @@ public final class Main implements Runnable {
         return (m == null ? ex.getClass().getSimpleName() : m);
     }
 
+    @Parameters(index = "0", arity = "0..1", paramLabel = "PICTURE|PROJECT",
+            description = "A PNG or JPEG picture to fit the biped to, or a .posegen project, to open in the editor.")
+    Path file;
+
+    @Option(names = "--frame-times", paramLabel = "N",
+            description = "Measure the editor: drag a bone for N frames in the real window, print the frame times and "
+                    + "interaction timings, and close.")
+    int frameTimes;
+
+    @Option(names = "--dense", description = "With --frame-times: use the thesis's 153,600-triangle canvas (640x480, "
+            + "2 px squares, untrimmed).")
+    boolean dense;
+
+    /** Opens the editor and returns when its window is closed. */
     @Override
     public void run() {
-        new CommandLine(this).usage(System.out);
+        EditorApp.launch(new EditorApp.Options(file, Math.max(0, frameTimes), dense));
     }
 
     /** A failure that is not one input file's, said in one line. */

@@ -480,6 +480,7 @@ public final class SceneRenderer {
         int total = pointLineStart + 8 * pointCount;
         overlayBuffer = ensureCapacity(overlayBuffer, total * OVERLAY_STRIDE_FLOATS);
         FloatBuffer b = overlayBuffer;
+        b.clear(); // the previous frame left its limit; absolute puts below must reach the whole capacity
 
         int selected = style.selectedBone() < bones ? style.selectedBone() : -1;
         float minHalf = MIN_BONE_HALF_WIDTH_PX * unitsPerPixel;

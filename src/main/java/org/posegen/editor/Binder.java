@@ -1,0 +1,205 @@
+package org.posegen.editor;
+
+import java.awt.image.BufferedImage;
+import java.util.Arrays;
+import java.util.LinkedHashMap;
+import java.util.Map;
+import java.util.concurrent.Executor;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.concurrent.ScheduledExecutorService;
+import java.util.concurrent.TimeUnit;
+import java.util.function.Consumer;
+
+import org.posegen.io.PictureIO;
+import org.posegen.mesh.CanvasBuilder;
+import org.posegen.mesh.CanvasMesh;
+import org.posegen.scene.BindSettings;
+import org.posegen.skeleton.BoneData;
+import org.posegen.skeleton.SkeletonData;
+import org.posegen.skinning.SkinningService;
+import org.posegen.skinning.Weights;
+
+/**
+ * Computes weight maps (skinning) on a background thread and hands the results to the model's
+ * thread, remembering the last few so that undo and redo of fitting need no new computation. A
+ * request made while another is pending replaces it; results of replaced requests are still
+ * cached. Methods other than the constructor's executor hand-off are called on the model's thread.
+ */
+public final class Binder implements AutoCloseable {
+    /** How many weight maps are kept for undo and redo. */
+    static final int CACHE_SIZE = 6;
+
+    /**
+     * What a weight map depends on: the mesh (by identity), the picture's alpha (by identity, for
+     * contour skinning), the bones' geometry and reach, the method and the sigma in use. The blend
+     * mode and the bones' names and draw orders do not change weights and are left out.
+     */
+    public record Key(CanvasMesh mesh, byte[] alphaMask, double[] geometry, BindSettings settings, double sigma) {
+        static Key of(CanvasMesh mesh, byte[] alphaMask, SkeletonData rig, BindSettings settings) {
+            double[] g = new double[rig.boneCount() * 6];
+            for (int b = 0; b < rig.boneCount(); b++) {
+                BoneData d = rig.bone(b);
+                g[6 * b] = d.parent();
+                g[6 * b + 1] = d.startX();
+                g[6 * b + 2] = d.startY();
+                g[6 * b + 3] = d.endX();
+                g[6 * b + 4] = d.endY();
+                g[6 * b + 5] = d.reach();
+            }
+            double s = Double.isNaN(settings.sigma()) ? SkinningService.defaultSigma(rig) : settings.sigma();
+            BindSettings norm = new BindSettings(settings.method(), 0, settings.cell(), settings.trim());
+            return new Key(mesh, alphaMask, g, norm, s);
+        }
+
+        @Override
+        public boolean equals(Object o) {
+            return o instanceof Key k && k.mesh == mesh && k.alphaMask == alphaMask && Arrays.equals(k.geometry, geometry)
+                    && k.settings.equals(settings) && Double.compare(k.sigma, sigma) == 0;
+        }
+
+        @Override
+        public int hashCode() {
+            return System.identityHashCode(mesh) * 31 + Arrays.hashCode(geometry) * 17 + settings.hashCode()
+                    + Double.hashCode(sigma);
+        }
+    }
+
+    private final Executor modelThread;
+    private final ScheduledExecutorService worker;
+    private final Map<Key, Weights> cache = new LinkedHashMap<>(16, 0.75f, true) {
+        @Override
+        protected boolean removeEldestEntry(Map.Entry<Key, Weights> eldest) {
+            return size() > CACHE_SIZE;
+        }
+    };
+    private Future<?> pending;
+    private Key pendingKey;
+    private long lastMillis = -1;
+
+    /**
+     * @param modelThread runs results on the model's thread (the editor passes
+     *                    {@code SwingUtilities::invokeLater})
+     */
+    public Binder(Executor modelThread) {
+        this.modelThread = modelThread;
+        this.worker = Executors.newSingleThreadScheduledExecutor(r -> {
+            Thread t = new Thread(r, "posegen-binder");
+            t.setDaemon(true);
+            return t;
+        });
+    }
+
+    /** The weights for a key if they are at hand, else null. */
+    public Weights cached(Key key) {
+        return cache.get(key);
+    }
+
+    /** True while a computation is scheduled or running. */
+    public boolean isBusy() {
+        return pending != null;
+    }
+
+    /** Milliseconds the last computation took, or -1. */
+    public long lastMillis() {
+        return lastMillis;
+    }
+
+    /**
+     * Computes the weights for {@code key} after {@code delayMillis} on the worker, replacing a
+     * pending request, then calls {@code done} on the model's thread with the weights, or with null
+     * if the computation failed ({@code failed} gets the error) or was replaced.
+     */
+    public void request(Key key, SkeletonData rig, long delayMillis, Consumer<Weights> done, Consumer<RuntimeException> failed) {
+        if (pending != null && key.equals(pendingKey)) {
+            return;
+        }
+        cancel();
+        pendingKey = key;
+        Future<?>[] self = new Future<?>[1];
+        Runnable job = () -> {
+            long t0 = System.nanoTime();
+            Weights w;
+            try {
+                w = compute(key, rig);
+            } catch (RuntimeException e) {
+                modelThread.execute(() -> {
+                    if (pending == self[0]) {
+                        pending = null;
+                        pendingKey = null;
+                    }
+                    failed.accept(e);
+                });
+                return;
+            }
+            long ms = (System.nanoTime() - t0) / 1_000_000;
+            modelThread.execute(() -> {
+                // Keep a map already cached for the key (computed meanwhile by computeNow): the
+                // model may be using that very object.
+                cache.putIfAbsent(key, w);
+                lastMillis = ms;
+                if (pending == self[0]) {
+                    pending = null;
+                    pendingKey = null;
+                    done.accept(cache.get(key));
+                }
+            });
+        };
+        synchronized (self) {
+            self[0] = worker.schedule(job, Math.max(0, delayMillis), TimeUnit.MILLISECONDS);
+            pending = self[0];
+        }
+    }
+
+    /** Computes on the calling thread (for start-up, export and tests) and caches the result. */
+    public Weights computeNow(Key key, SkeletonData rig) {
+        Weights w = cache.get(key);
+        if (w != null) {
+            return w;
+        }
+        long t0 = System.nanoTime();
+        w = compute(key, rig);
+        lastMillis = (System.nanoTime() - t0) / 1_000_000;
+        cache.put(key, w);
+        return w;
+    }
+
+    private static Weights compute(Key key, SkeletonData rig) {
+        return SkinningService.compute(key.mesh(), rig, key.settings().method(), key.sigma(), key.alphaMask());
+    }
+
+    /** Forgets a pending request; its result, if it still arrives, is only cached. */
+    public void cancel() {
+        if (pending != null) {
+            pending.cancel(false);
+            pending = null;
+            pendingKey = null;
+        }
+    }
+
+    /** Drops all cached weights (a new document). */
+    public void clearCache() {
+        cache.clear();
+    }
+
+    @Override
+    public void close() {
+        cancel();
+        worker.shutdownNow();
+    }
+
+    /**
+     * The canvas mesh for a picture and settings, exactly as {@code RiggedCharacter.bind} builds it,
+     * so a mesh built again for the same picture has the same vertices in the same order.
+     *
+     * @throws IllegalArgumentException if the picture is fully transparent
+     */
+    public static CanvasMesh meshFor(BufferedImage argb, BindSettings settings) {
+        byte[] mask = settings.trim() ? PictureIO.alphaMask(argb) : null;
+        CanvasMesh mesh = CanvasBuilder.build(argb.getWidth(), argb.getHeight(), settings.cell(), mask);
+        if (mesh.vertexCount() == 0) {
+            throw new IllegalArgumentException("the picture is fully transparent: nothing to mesh");
+        }
+        return mesh;
+    }
+}

@@ -1,0 +1,1153 @@
+package org.posegen.editor;
+
+import java.awt.image.BufferedImage;
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.Executor;
+
+import javax.swing.undo.UndoableEdit;
+
+import org.posegen.io.InputException;
+import org.posegen.io.PictureIO;
+import org.posegen.math.Angles;
+import org.posegen.mesh.CanvasMesh;
+import org.posegen.scene.BindSettings;
+import org.posegen.scene.RiggedCharacter;
+import org.posegen.skeleton.BoneData;
+import org.posegen.skeleton.Pose;
+import org.posegen.skeleton.Skeleton;
+import org.posegen.skeleton.SkeletonData;
+import org.posegen.skeleton.SkeletonException;
+import org.posegen.skinning.BlendMode;
+import org.posegen.skinning.SkinningService;
+import org.posegen.skinning.WeightBrush;
+import org.posegen.skinning.WeightEdit;
+import org.posegen.skinning.Weights;
+
+/**
+ * The open document and the editor's state around it: the picture and its canvas mesh, the rest
+ * skeleton being fitted, the skinning settings, the pose (as local rotations, see {@link PoseMath}),
+ * the selected bone, fit or pose mode, the undo history, the project file and whether there are
+ * unsaved changes.
+ *
+ * <p>Every change a user makes goes through one undoable edit; a whole mouse drag is one edit
+ * (the {@code begin.../drag.../endGesture} methods). Binding (skinning) is derived state: whenever
+ * the rig, the settings or the picture change, the weights are recomputed on a background thread
+ * ({@link Binder}) and installed on the model's thread; weights met before come from a cache, so
+ * undo is immediate.
+ *
+ * <p>What the view draws is kept in preallocated arrays, {@link #segments()} and {@link
+ * #controlPoints()}, and the mesh's {@link CanvasMesh#positions()}; they are rewritten after every
+ * change, without allocating during a drag. In fit mode they show the rest pose; in pose mode the
+ * posed skeleton and, once bound, the deformed picture.
+ *
+ * <p>Confined to one thread (the Swing event thread in the editor): call every method there.
+ */
+public final class EditorModel implements AutoCloseable {
+    /** How long fitting rests before the binding is recomputed in the background. */
+    public static final long FIT_BIND_DELAY_MILLIS = 250;
+    /** Length of a newly added bone at least, in picture pixels. */
+    public static final double MIN_NEW_BONE_LENGTH = 20;
+
+    private enum Gesture { NONE, JOINT, BONE, ROTATE }
+
+    private final Binder binder;
+    private final List<ModelListener> listeners = new CopyOnWriteArrayList<>();
+    private final History history = new History();
+    private UndoableEdit savePoint;
+    private Path projectFile;
+
+    private BufferedImage picture;
+    private byte[] alphaMask;
+    private Path picturePath;
+    private CanvasMesh mesh;
+    private SkeletonData rig;
+    private BindSettings settings;
+    private double[] rotations;
+
+    private Joints joints;
+    private Skeleton poseSkeleton;
+    private Binder.Key key;
+    private RiggedCharacter character;
+    private Binder.Key characterKey;
+    private String bindFailure;
+    private float[] segments = new float[0];
+    private float[] controlPoints = new float[0];
+
+    private Mode mode = Mode.POSE;
+    private int selected = -1;
+
+    private Gesture gesture = Gesture.NONE;
+    private int gestureTarget = -1;
+    private int[] gestureEnds;
+    private double[] dragFrom;
+    private double[] dragWork;
+    private double dragDx;
+    private double dragDy;
+    private double gestureRadians;
+    private double[] rotationsBefore;
+
+    private boolean previewing;
+    private double[] preview = new double[0];
+
+    /** Weight maps painted with the brush, by what they were painted for; kept for undo, never evicted. */
+    private final java.util.Map<Binder.Key, Weights> painted = new java.util.HashMap<>();
+    private WeightBrush brush;
+    private CanvasMesh brushMesh;
+    private SkeletonData brushRig;
+    private WeightEdit stroke;
+    private int strokeBone = -1;
+    private WeightBrush.Mode strokeMode;
+
+    /**
+     * A model on a document, in the given mode, with an empty history. Binding is requested at
+     * once; call {@link #bindNow()} to have it before the first frame.
+     *
+     * @param modelThread runs background results on the model's thread ({@code SwingUtilities::invokeLater})
+     */
+    public EditorModel(Executor modelThread, DocumentState document, Mode mode) {
+        this.binder = new Binder(modelThread);
+        this.mode = mode;
+        install(document);
+        updateBinding(0);
+    }
+
+    // ------------------------------------------------------------------ listeners
+
+    public void addListener(ModelListener l) {
+        listeners.add(l);
+    }
+
+    public void removeListener(ModelListener l) {
+        listeners.remove(l);
+    }
+
+    private void fire(Change c) {
+        for (ModelListener l : listeners) {
+            l.modelChanged(c);
+        }
+    }
+
+    // ------------------------------------------------------------------ reading
+
+    /** The picture, TYPE_INT_ARGB; do not modify. */
+    public BufferedImage picture() {
+        return picture;
+    }
+
+    /** The file the picture came from, or null. */
+    public Path picturePath() {
+        return picturePath;
+    }
+
+    /** The canvas mesh; its positions are what is drawn (rest in fit mode, deformed in pose mode once bound). */
+    public CanvasMesh mesh() {
+        return mesh;
+    }
+
+    /** The rest skeleton. */
+    public SkeletonData rig() {
+        return rig;
+    }
+
+    public BindSettings settings() {
+        return settings;
+    }
+
+    /** The Gaussian sigma in use, in pixels: the settings' or the rig's default. */
+    public double effectiveSigma() {
+        return Double.isNaN(settings.sigma()) ? SkinningService.defaultSigma(rig) : settings.sigma();
+    }
+
+    /** The pose as local rotations (radians, see {@link PoseMath}); a new copy. */
+    public double[] rotations() {
+        return rotations.clone();
+    }
+
+    /** The local rotation of one bone, radians (see {@link PoseMath}). */
+    public double rotation(int bone) {
+        return rotations[bone];
+    }
+
+    /** The pose as a stored pose: absolute angles of every bone. */
+    public Pose currentPose(String name) {
+        return PoseMath.toPose(name, rig, rotations);
+    }
+
+    /** The control points of the rest skeleton. */
+    public Joints joints() {
+        return joints;
+    }
+
+    /**
+     * Bone segments as drawn, {@code x0 y0 x1 y1} per bone in picture pixels: the live array,
+     * rewritten after every change; do not modify.
+     */
+    public float[] segments() {
+        return segments;
+    }
+
+    /** Control points as drawn, {@code x y} per joint: the live array in fit mode, null in pose mode. */
+    public float[] controlPoints() {
+        return mode == Mode.FIT ? controlPoints : null;
+    }
+
+    public Mode mode() {
+        return mode;
+    }
+
+    /** The selected bone, or -1. */
+    public int selectedBone() {
+        return selected;
+    }
+
+    /** The screen angle of a bone as drawn, radians in [0, 2pi). */
+    public double displayedAngle(int bone) {
+        int s = 4 * bone;
+        return Angles.boneAngle(segments[s], segments[s + 1], segments[s + 2], segments[s + 3]);
+    }
+
+    /** True when the weights in use belong to the current picture, rig and settings. */
+    public boolean isBound() {
+        return character != null && key.equals(characterKey) && character.rig() == rig;
+    }
+
+    /** True while weights are being computed in the background. */
+    public boolean isBinding() {
+        return binder.isBusy();
+    }
+
+    /** Why the last binding failed, or null. */
+    public String bindFailure() {
+        return bindFailure;
+    }
+
+    /** Milliseconds the last weight computation took, or -1. */
+    public long lastBindMillis() {
+        return binder.lastMillis();
+    }
+
+    /** The bound character, or null while unbound. Its mesh is {@link #mesh()}. */
+    public RiggedCharacter character() {
+        return isBound() ? character : null;
+    }
+
+    /**
+     * The order to draw the mesh's triangles in (by the bones' draw orders, see
+     * {@code DrawOrder}), from the latest binding of this mesh even while a new one is computed;
+     * null for mesh order. Do not modify.
+     */
+    public int[] triangleOrder() {
+        return character != null && character.mesh() == mesh ? character.triangleOrder() : null;
+    }
+
+    /** The project file this document was opened from or saved to, or null. */
+    public Path projectFile() {
+        return projectFile;
+    }
+
+    /** True when there are changes since the document was opened or saved. */
+    public boolean isDirty() {
+        return history.current() != savePoint;
+    }
+
+    boolean isSavePoint(UndoableEdit e) {
+        return e == savePoint;
+    }
+
+    public boolean canUndo() {
+        return gesture == Gesture.NONE && history.canUndo();
+    }
+
+    public boolean canRedo() {
+        return gesture == Gesture.NONE && history.canRedo();
+    }
+
+    /** "Undo Rotate upper_arm_l by 35°", or "Undo" when there is nothing to undo. */
+    public String undoName() {
+        return history.canUndo() ? history.getUndoPresentationName() : "Undo";
+    }
+
+    public String redoName() {
+        return history.canRedo() ? history.getRedoPresentationName() : "Redo";
+    }
+
+    /** True while a drag gesture is under way. */
+    public boolean inGesture() {
+        return gesture != Gesture.NONE;
+    }
+
+    /** A snapshot of the document. */
+    public DocumentState documentState() {
+        return new DocumentState(picture, picturePath, mesh, rig, settings, rotations);
+    }
+
+    // ------------------------------------------------------------------ selection and mode
+
+    /** Selects a bone (-1 for none). Not an edit. */
+    public void selectBone(int bone) {
+        if (bone < -1 || bone >= rig.boneCount()) {
+            throw new IllegalArgumentException("no bone " + bone + " (the rig has " + rig.boneCount() + ")");
+        }
+        if (bone != selected) {
+            selected = bone;
+            fire(Change.SELECTION);
+        }
+    }
+
+    /** Fit mode shows and edits the rest pose; pose mode shows the pose. Entering pose mode binds at once. */
+    public void setMode(Mode m) {
+        if (m == mode) {
+            return;
+        }
+        cancelGesture();
+        endPreview();
+        mode = m;
+        if (m == Mode.POSE) {
+            updateBinding(0);
+        }
+        refreshDisplay();
+        fire(Change.MODE);
+    }
+
+    // ------------------------------------------------------------------ binding
+
+    /** Binds now on this thread if the binding is not current (start-up, export, tests). */
+    public void bindNow() {
+        if (isBound()) {
+            return;
+        }
+        binder.cancel();
+        Weights w = binder.computeNow(key, rig);
+        installWeights(w);
+        fire(Change.BINDING);
+    }
+
+    /** Makes the binding current: from the cache at once, else in the background after {@code delayMillis}. */
+    private void updateBinding(long delayMillis) {
+        if (isBound()) {
+            return;
+        }
+        bindFailure = null;
+        if (character != null && key.equals(characterKey)) { // same geometry, e.g. a bone renamed
+            installWeights(character.weights());
+            return;
+        }
+        Weights w = painted.get(key);
+        if (w == null) {
+            w = binder.cached(key);
+        }
+        if (w != null) {
+            binder.cancel();
+            installWeights(w);
+            fire(Change.BINDING);
+            return;
+        }
+        Binder.Key k = key;
+        SkeletonData r = rig;
+        binder.request(k, r, delayMillis, weights -> {
+            if (k.equals(key) && r == rig) {
+                installWeights(weights);
+            }
+            fire(Change.BINDING);
+        }, error -> {
+            bindFailure = error.getMessage();
+            fire(Change.BINDING);
+        });
+        fire(Change.BINDING);
+    }
+
+    private void installWeights(Weights w) {
+        character = RiggedCharacter.bind(picture, rig, settings, mesh, w);
+        characterKey = key;
+        refreshDisplay();
+        fire(Change.WEIGHTS);
+    }
+
+    // ------------------------------------------------------------------ gestures (one drag = one edit)
+
+    /** Starts dragging a control point (fit mode). */
+    public void beginJointDrag(int joint) {
+        beginFitGesture(Gesture.JOINT, joint);
+        gestureEnds = joints.ends(joint);
+    }
+
+    /**
+     * Moves the dragged joint to (x, y): every bone end at it follows. A move that would give a
+     * bone zero length is ignored.
+     *
+     * @return whether the joint moved
+     */
+    public boolean dragJointTo(double x, double y) {
+        requireGesture(Gesture.JOINT);
+        if (!RigEdits.moveEnds(dragWork, gestureEnds, x, y)) {
+            return false;
+        }
+        refreshDisplay();
+        return true;
+    }
+
+    /** Starts dragging a bone by its middle (fit mode): it moves with its whole subtree. */
+    public void beginBoneMove(int bone) {
+        beginFitGesture(Gesture.BONE, bone);
+    }
+
+    /** Moves the dragged bone and its subtree to (dx, dy) picture pixels from where the drag began. */
+    public void dragBoneBy(double dx, double dy) {
+        requireGesture(Gesture.BONE);
+        dragDx = dx;
+        dragDy = dy;
+        RigEdits.translateSubtree(rig, gestureTarget, dragFrom, dx, dy, dragWork);
+        refreshDisplay();
+    }
+
+    /** Starts turning a bone live (pose mode). */
+    public void beginRotation(int bone) {
+        checkBone(bone);
+        requireNoGesture();
+        setMode(Mode.POSE);
+        endPreview();
+        gesture = Gesture.ROTATE;
+        gestureTarget = bone;
+        gestureRadians = 0;
+        rotationsBefore = rotations.clone();
+        selectBone(bone);
+    }
+
+    /** Turns the bone of the rotation gesture further by {@code radians} (counter-clockwise on screen). */
+    public void rotateLive(double radians) {
+        requireGesture(Gesture.ROTATE);
+        rotations[gestureTarget] = Angles.shortestRotation(0, rotations[gestureTarget] + radians);
+        gestureRadians += radians;
+        refreshDisplay();
+    }
+
+    /** How far the current rotation gesture has turned its bone, radians. */
+    public double gestureRotation() {
+        return gesture == Gesture.ROTATE ? gestureRadians : 0;
+    }
+
+    /** Ends the drag: records it as one undoable edit if it changed anything. */
+    public void endGesture() {
+        Gesture g = gesture;
+        gesture = Gesture.NONE;
+        switch (g) {
+            case NONE -> {
+            }
+            case JOINT, BONE -> {
+                if (Arrays.equals(dragFrom, dragWork)) {
+                    refreshDisplay();
+                    return;
+                }
+                SkeletonData after;
+                try {
+                    after = RigEdits.withPositions(rig, dragWork);
+                } catch (SkeletonException e) { // cannot happen for moves that keep lengths; be safe
+                    refreshDisplay();
+                    throw e;
+                }
+                RigState b = rigState();
+                RigState a = new RigState(after, rotations, selected);
+                if (g == Gesture.JOINT) {
+                    perform(new MoveJointEdit(this, joints.describe(gestureTarget, rig), b, a));
+                } else {
+                    perform(new MoveBoneEdit(this, rig.bone(gestureTarget).name(), dragDx, dragDy, b, a));
+                }
+            }
+            case ROTATE -> {
+                if (gestureRadians == 0) {
+                    return;
+                }
+                perform(new RotateBoneEdit(this, gestureTarget, rig.bone(gestureTarget).name(), gestureRadians,
+                        rotationsBefore, rotations, null, false));
+            }
+        }
+    }
+
+    /** Abandons the drag, putting back what it changed. */
+    public void cancelGesture() {
+        Gesture g = gesture;
+        gesture = Gesture.NONE;
+        if (g == Gesture.ROTATE) {
+            rotations = rotationsBefore;
+        }
+        if (g != Gesture.NONE) {
+            refreshDisplay();
+        }
+    }
+
+    private void beginFitGesture(Gesture g, int target) {
+        requireNoGesture();
+        setMode(Mode.FIT);
+        if (g == Gesture.JOINT) {
+            if (target < 0 || target >= joints.count()) {
+                throw new IllegalArgumentException("no joint " + target + " (there are " + joints.count() + ")");
+            }
+        } else {
+            checkBone(target);
+        }
+        gesture = g;
+        gestureTarget = target;
+        dragFrom = RigEdits.positions(rig, new double[4 * rig.boneCount()]);
+        dragWork = dragFrom.clone();
+        dragDx = dragDy = 0;
+    }
+
+    private void requireNoGesture() {
+        if (gesture != Gesture.NONE) {
+            throw new IllegalStateException("a " + gesture + " drag is under way");
+        }
+    }
+
+    private void requireGesture(Gesture g) {
+        if (gesture != g) {
+            throw new IllegalStateException("no " + g + " drag is under way (now: " + gesture + ")");
+        }
+    }
+
+    // ------------------------------------------------------------------ posing
+
+    /**
+     * Turns a bone (and its subtree) by {@code radians} counter-clockwise as one edit.
+     *
+     * @param mergeable whether it may merge with the previous turn of the same bone (keyboard)
+     */
+    public void rotateBone(int bone, double radians, boolean mergeable) {
+        checkBone(bone);
+        cancelGesture();
+        setMode(Mode.POSE);
+        endPreview();
+        double[] after = rotations.clone();
+        after[bone] = Angles.shortestRotation(0, after[bone] + radians);
+        perform(new RotateBoneEdit(this, bone, rig.bone(bone).name(), radians, rotations, after, null, mergeable));
+    }
+
+    /** Turns a bone to the absolute screen angle {@code radians} (0 right, pi/2 up) the shortest way, as one edit. */
+    public void setBoneAngle(int bone, double radians) {
+        checkBone(bone);
+        cancelGesture();
+        setMode(Mode.POSE);
+        endPreview();
+        PoseMath.apply(poseSkeleton, rotations);
+        double delta = Angles.shortestRotation(poseSkeleton.angle(bone), radians);
+        if (Math.abs(delta) < 1e-12) {
+            return;
+        }
+        double[] after = rotations.clone();
+        after[bone] = Angles.shortestRotation(0, after[bone] + delta);
+        perform(new RotateBoneEdit(this, bone, rig.bone(bone).name(), delta, rotations, after,
+                ModelEdit.degrees(Angles.normalize(radians)), false));
+    }
+
+    /**
+     * Puts the skeleton into a stored pose (applied to the rest pose) as one edit.
+     *
+     * @throws SkeletonException when the pose names a bone the rig does not have
+     */
+    public void loadPose(Pose pose) {
+        double[] after = PoseMath.rotationsFor(rig, pose);
+        cancelGesture();
+        setMode(Mode.POSE);
+        endPreview();
+        perform(new PoseEdit(this, "Load pose " + pose.name(), rotations, after));
+    }
+
+    /** Back to the rest pose, as one edit (nothing happens if already there). */
+    public void resetPose() {
+        cancelGesture();
+        endPreview();
+        if (PoseMath.isRest(rotations)) {
+            return;
+        }
+        perform(new PoseEdit(this, "Reset to rest pose", rotations, new double[rig.boneCount()]));
+    }
+
+    /**
+     * Shows intermediate rotations without changing the document (a pose tween); any change, or
+     * {@link #endPreview()}, goes back to the document's pose.
+     */
+    public void previewRotations(double[] r) {
+        if (r.length != rig.boneCount()) {
+            throw new IllegalArgumentException("rotations has " + r.length + " values, needs " + rig.boneCount());
+        }
+        if (preview.length != r.length) {
+            preview = new double[r.length];
+        }
+        System.arraycopy(r, 0, preview, 0, r.length);
+        previewing = true;
+        refreshDisplay();
+    }
+
+    /** Stops showing a preview. */
+    public void endPreview() {
+        if (previewing) {
+            previewing = false;
+            refreshDisplay();
+        }
+    }
+
+    public boolean isPreviewing() {
+        return previewing;
+    }
+
+    // ------------------------------------------------------------------ skinning
+
+    /**
+     * Auto skinning with {@code s}: an edit when the settings differ, and the binding is made
+     * current at once either way.
+     *
+     * @return whether the settings changed
+     */
+    public boolean setSkinning(BindSettings s) {
+        if (!Double.isNaN(s.sigma()) && !(s.sigma() > 0)) {
+            throw new IllegalArgumentException("sigma must be a positive number of pixels, got " + s.sigma());
+        }
+        cancelGesture();
+        if (s.equals(settings)) {
+            Weights p = painted.get(key);
+            if (p != null) { // pressed again: compute afresh instead of the painted map
+                perform(new ResetWeightsEdit(this, key, p));
+                return true;
+            }
+            updateBinding(0);
+            return false;
+        }
+        double shown = Double.isNaN(s.sigma()) ? SkinningService.defaultSigma(rig) : s.sigma();
+        perform(new SkinningEdit(this, settings, s, shown));
+        return true;
+    }
+
+    // ------------------------------------------------------------------ skeleton structure
+
+    /** Adds a bone as a child of the selected bone and selects it. */
+    public void addBone() {
+        if (selected < 0) {
+            throw new IllegalStateException("select the bone the new bone should hang from first");
+        }
+        cancelGesture();
+        int parent = selected;
+        String name = RigEdits.freshName(rig);
+        SkeletonData after = RigEdits.addChild(rig, parent, name, MIN_NEW_BONE_LENGTH);
+        double[] r = Arrays.copyOf(rotations, after.boneCount());
+        perform(new AddBoneEdit(this, name, rig.bone(parent).name(), rigState(),
+                new RigState(after, r, after.boneCount() - 1)));
+    }
+
+    /**
+     * Deletes a bone; its children re-attach to its parent.
+     *
+     * @throws SkeletonException for the last bone, or a root with several children
+     */
+    public void deleteBone(int bone) {
+        checkBone(bone);
+        cancelGesture();
+        SkeletonData after = RigEdits.delete(rig, bone);
+        double[] r = RigEdits.rotationsAfterDelete(rig, rotations, bone);
+        int parent = rig.bone(bone).parent();
+        int sel = parent < 0 ? -1 : (parent > bone ? parent - 1 : parent);
+        perform(new DeleteBoneEdit(this, rig.bone(bone).name(), rigState(), new RigState(after, r, sel)));
+    }
+
+    /**
+     * Renames a bone.
+     *
+     * @throws SkeletonException for a blank name or one in use
+     */
+    public void renameBone(int bone, String name) {
+        checkBone(bone);
+        String old = rig.bone(bone).name();
+        if (name != null && name.strip().equals(old)) {
+            return;
+        }
+        cancelGesture();
+        SkeletonData after = RigEdits.rename(rig, bone, name);
+        perform(new RenameBoneEdit(this, old, after.bone(bone).name(), rigState(), new RigState(after, rotations, bone)));
+    }
+
+    /** Replaces the rig (a rig file loaded); rotations carry over by bone name. */
+    public void replaceRig(SkeletonData newRig, String label) {
+        cancelGesture();
+        double[] r = PoseMath.remapByName(rig, rotations, newRig);
+        perform(new ReplaceRigEdit(this, label, rigState(), new RigState(newRig, r, -1)));
+    }
+
+    /**
+     * Places a rig fitted to a picture whose opaque area was {@code fittedBox} over this picture's
+     * opaque area, replacing the current rig.
+     */
+    public void placeRig(SkeletonData template, double[] fittedBox, String label) {
+        double[] box = PictureBounds.opaqueBox(picture);
+        replaceRig(RigEdits.placeOver(template, fittedBox, box == null ? fullBox(picture) : box), label);
+    }
+
+    /**
+     * Sets how far a bone's skinning influence reaches, as a multiple of sigma (1 = the default),
+     * as one edit; the picture is bound again.
+     */
+    public void setBoneReach(int bone, double reach) {
+        checkBone(bone);
+        if (!(reach > 0) || Double.isInfinite(reach)) {
+            throw new IllegalArgumentException("reach must be a positive number, got " + reach);
+        }
+        BoneData d = rig.bone(bone);
+        if (d.reach() == reach) {
+            return;
+        }
+        cancelGesture();
+        SkeletonData after = withBone(bone, new BoneData(d.name(), d.parent(), d.startX(), d.startY(), d.endX(), d.endY(), reach, d.order()));
+        perform(new BonePropertyEdit(this, "Set reach of " + d.name() + " to " + trim(reach) + "×", rigState(),
+                new RigState(after, rotations, bone)));
+    }
+
+    /** Sets a bone's draw order (larger is drawn in front where parts overlap) as one edit. */
+    public void setBoneOrder(int bone, int order) {
+        checkBone(bone);
+        BoneData d = rig.bone(bone);
+        if (d.order() == order) {
+            return;
+        }
+        cancelGesture();
+        SkeletonData after = withBone(bone, new BoneData(d.name(), d.parent(), d.startX(), d.startY(), d.endX(), d.endY(), d.reach(), order));
+        perform(new BonePropertyEdit(this, "Set draw order of " + d.name() + " to " + order, rigState(),
+                new RigState(after, rotations, bone)));
+    }
+
+    /** The draw orders of all bones: the lowest and the highest. */
+    public int[] orderRange() {
+        int lo = Integer.MAX_VALUE, hi = Integer.MIN_VALUE;
+        for (BoneData d : rig.bones()) {
+            lo = Math.min(lo, d.order());
+            hi = Math.max(hi, d.order());
+        }
+        return new int[]{lo, hi};
+    }
+
+    /** Blends bone motions linearly or rigidly (an edit of the skinning settings; the weights stay). */
+    public void setBlendMode(BlendMode mode) {
+        setSkinning(settings.withBlend(mode));
+    }
+
+    private SkeletonData withBone(int bone, BoneData d) {
+        List<BoneData> bones = new java.util.ArrayList<>(rig.bones());
+        bones.set(bone, d);
+        return rig.withBones(bones);
+    }
+
+    private static String trim(double v) {
+        return new java.text.DecimalFormat("0.##", java.text.DecimalFormatSymbols.getInstance(java.util.Locale.ROOT)).format(v);
+    }
+
+    // ------------------------------------------------------------------ painting weights
+
+    /** True when the weights in use were painted with the brush. */
+    public boolean hasPaintedWeights() {
+        return painted.containsKey(key) && isBound();
+    }
+
+    /**
+     * Starts a brush stroke on bone {@code bone}'s weights; the weights in use become the
+     * document's own (painted) map. Needs a binding.
+     *
+     * @throws IllegalStateException while the picture is not bound
+     */
+    public void beginPaint(int bone, WeightBrush.Mode mode) {
+        checkBone(bone);
+        requireNoGesture();
+        if (!isBound()) {
+            throw new IllegalStateException("the picture is not bound yet; wait for the binding or press Auto skinning");
+        }
+        endPreview();
+        Weights w = painted.get(key);
+        if (w == null) {
+            w = character.weights().copy();
+            painted.put(key, w);
+            installWeights(w);
+        }
+        if (brush == null || brushMesh != mesh || brushRig != rig) {
+            brush = new WeightBrush(mesh, rig);
+            brushMesh = mesh;
+            brushRig = rig;
+        }
+        stroke = WeightEdit.empty(rig.boneCount());
+        strokeBone = bone;
+        strokeMode = mode;
+        selectBone(bone);
+    }
+
+    /**
+     * One dab of the stroke at (x, y) in picture pixels, on the picture as shown (posed or at rest).
+     *
+     * @return whether any weight changed
+     */
+    public boolean paintDab(double x, double y, double radius, double strength) {
+        if (stroke == null) {
+            throw new IllegalStateException("no brush stroke is under way");
+        }
+        Weights w = painted.get(key);
+        WeightEdit e = brush.dab(w, mesh.positions(), strokeBone, strokeMode, x, y, radius, strength);
+        if (e.isEmpty()) {
+            return false;
+        }
+        stroke = stroke.then(e);
+        character.setWeights(w);
+        refreshDisplay();
+        fire(Change.WEIGHTS);
+        return true;
+    }
+
+    /** Ends the brush stroke: one undoable edit if it changed anything. */
+    public void endPaint() {
+        WeightEdit s = stroke;
+        stroke = null;
+        if (s == null || s.isEmpty()) {
+            return;
+        }
+        String what = switch (strokeMode) {
+            case ADD -> "Paint weights of ";
+            case SUBTRACT -> "Erase weights of ";
+            case SMOOTH -> "Smooth weights of ";
+        };
+        history.addEdit(new PaintWeightsEdit(this, key, s, what + rig.bone(strokeBone).name()));
+        fire(Change.DOCUMENT);
+    }
+
+    /** Abandons a brush stroke, putting back what it changed. */
+    public void cancelPaint() {
+        WeightEdit s = stroke;
+        stroke = null;
+        if (s != null && !s.isEmpty()) {
+            restorePaint(key, s, false);
+        }
+    }
+
+    // ------------------------------------------------------------------ picture and project
+
+    /**
+     * Imports a picture as one edit: the skeleton is moved from the current picture's opaque area
+     * onto the new one's, the mode becomes fit.
+     *
+     * @throws InputException for a missing, corrupt or fully transparent picture; nothing changes
+     */
+    public void importPicture(Path file) {
+        BufferedImage img = PictureIO.read(file);
+        double[] box = PictureBounds.opaqueBox(img);
+        if (box == null) {
+            throw new InputException(file, "the picture is fully transparent: there is nothing to fit a skeleton to");
+        }
+        CanvasMesh m;
+        try {
+            m = Binder.meshFor(img, settings);
+        } catch (IllegalArgumentException e) {
+            throw new InputException(file, e.getMessage(), e);
+        }
+        double[] old = PictureBounds.opaqueBox(picture);
+        SkeletonData placed = RigEdits.placeOver(rig, old == null ? fullBox(picture) : old, box);
+        cancelGesture();
+        endPreview();
+        DocumentState after = new DocumentState(img, file.toAbsolutePath(), m, placed, settings, rotations);
+        String name = file.getFileName() == null ? file.toString() : file.getFileName().toString();
+        perform(new ImportPictureEdit(this, name, documentState(), mode, after));
+    }
+
+    /**
+     * Opens a project file, replacing the document and clearing the history. Everything is read
+     * and checked before anything changes.
+     *
+     * @throws InputException naming the project or picture file and the problem
+     */
+    public void openProject(Path file) {
+        ProjectFile.Project p = ProjectFile.read(file);
+        BufferedImage img;
+        try {
+            img = PictureIO.read(p.picture());
+        } catch (InputException e) {
+            throw new InputException(file, "its picture " + e.getMessage(), e);
+        }
+        CanvasMesh m;
+        try {
+            m = Binder.meshFor(img, p.settings());
+        } catch (IllegalArgumentException e) {
+            throw new InputException(p.picture(), e.getMessage(), e);
+        }
+        double[] r;
+        try {
+            r = PoseMath.rotationsFor(p.rig(), p.pose());
+        } catch (SkeletonException e) {
+            throw new InputException(file, e.getMessage(), e);
+        }
+        Weights w = p.weights() == null ? null : org.posegen.io.WeightsIO.fromJson(file, p.weights(), p.rig(), m);
+        replaceDocument(new DocumentState(img, p.picture(), m, p.rig(), p.settings(), r), Mode.POSE, file.toAbsolutePath());
+        if (w != null) {
+            painted.put(key, w);
+            updateBinding(0);
+        }
+    }
+
+    /**
+     * Starts afresh on a document: history cleared, not dirty.
+     *
+     * @param project the project file it belongs to, or null
+     */
+    public void replaceDocument(DocumentState d, Mode m, Path project) {
+        cancelGesture();
+        previewing = false;
+        binder.cancel();
+        binder.clearCache();
+        painted.clear();
+        character = null;
+        characterKey = null;
+        mode = m;
+        install(d);
+        selected = -1;
+        history.discardAllEdits();
+        savePoint = null;
+        projectFile = project;
+        updateBinding(0);
+        fire(Change.MODE);
+        fire(Change.SELECTION);
+        fire(Change.DOCUMENT);
+    }
+
+    /**
+     * Saves the document as a project file (atomically) and remembers it as the project's file.
+     *
+     * @throws IllegalStateException if the picture did not come from a file
+     * @throws InputException if the file cannot be written
+     */
+    public void saveProject(Path file) {
+        if (picturePath == null) {
+            throw new IllegalStateException("the picture was not loaded from a file, so a project cannot refer to it");
+        }
+        String name = file.getFileName() == null ? "pose" : file.getFileName().toString().replaceFirst("\\.posegen$", "");
+        Weights w = paintedWeights();
+        ProjectFile.write(file, new ProjectFile.Project(picturePath, rig, settings, PoseMath.toPose(name, rig, rotations),
+                w == null ? null : org.posegen.io.WeightsIO.toJson(w, rig, mesh)));
+        projectFile = file.toAbsolutePath();
+        savePoint = history.current();
+        fire(Change.DOCUMENT);
+    }
+
+    /**
+     * A copy of the bound character with its own mesh, for work on another thread (animation
+     * export); binds first if needed. The weights are shared (they are not modified).
+     */
+    public RiggedCharacter detachedCharacter() {
+        bindNow();
+        CanvasMesh m = Binder.meshFor(picture, settings);
+        return RiggedCharacter.bind(picture, rig, settings, m, character.weights());
+    }
+
+    // ------------------------------------------------------------------ undo
+
+    public void undo() {
+        cancelGesture();
+        endPreview();
+        if (history.canUndo()) {
+            history.undo();
+            fire(Change.DOCUMENT);
+        }
+    }
+
+    public void redo() {
+        cancelGesture();
+        endPreview();
+        if (history.canRedo()) {
+            history.redo();
+            fire(Change.DOCUMENT);
+        }
+    }
+
+    private void perform(ModelEdit e) {
+        e.apply(true);
+        history.addEdit(e);
+        fire(Change.DOCUMENT);
+    }
+
+    // ------------------------------------------------------------------ restoring (called by edits)
+
+    void restoreRig(RigState s, Mode m) {
+        cancelGesture();
+        previewing = false;
+        rig = s.rig();
+        rotations = s.rotations().clone();
+        selected = s.selected() < rig.boneCount() ? s.selected() : -1;
+        if (m != null && m != mode) {
+            mode = m;
+            fire(Change.MODE);
+        }
+        rigChanged();
+        updateBinding(mode == Mode.FIT ? FIT_BIND_DELAY_MILLIS : 0);
+        fire(Change.RIG);
+        fire(Change.SELECTION);
+        refreshDisplay();
+    }
+
+    /** @param select the bone to select, or -2 to keep the selection */
+    void restoreRotations(double[] r, int select) {
+        cancelGesture();
+        previewing = false;
+        rotations = r.clone();
+        if (select >= -1 && select != selected) {
+            selected = select;
+            fire(Change.SELECTION);
+        }
+        if (mode != Mode.POSE) {
+            mode = Mode.POSE;
+            updateBinding(0);
+            fire(Change.MODE);
+        }
+        refreshDisplay();
+    }
+
+    void restoreSettings(BindSettings s) {
+        cancelGesture();
+        boolean remesh = s.cell() != settings.cell() || s.trim() != settings.trim();
+        settings = s;
+        if (remesh) {
+            mesh = Binder.meshFor(picture, settings);
+            fire(Change.PICTURE);
+        }
+        key = Binder.Key.of(mesh, alphaMask, rig, settings);
+        if (isBound() && character.settings().blend() != settings.blend()) {
+            character.setBlendMode(settings.blend()); // same weights, another way to blend them
+        }
+        updateBinding(0);
+        fire(Change.SETTINGS);
+        refreshDisplay();
+    }
+
+    void restoreDocument(DocumentState d, Mode m) {
+        cancelGesture();
+        previewing = false;
+        mode = m;
+        install(d);
+        selected = -1;
+        updateBinding(mode == Mode.FIT ? FIT_BIND_DELAY_MILLIS : 0);
+        fire(Change.MODE);
+        fire(Change.SELECTION);
+    }
+
+    void restorePaint(Binder.Key k, WeightEdit s, boolean after) {
+        Weights w = painted.get(k);
+        if (w == null) {
+            return; // cannot happen: painted maps are never dropped while their edits live
+        }
+        if (after) {
+            s.redo(w);
+        } else {
+            s.undo(w);
+        }
+        if (k.equals(key) && isBound()) {
+            character.setWeights(w);
+            refreshDisplay();
+        }
+        fire(Change.WEIGHTS);
+    }
+
+    void restorePainted(Binder.Key k, Weights w) {
+        if (w == null) {
+            painted.remove(k);
+        } else {
+            painted.put(k, w);
+        }
+        if (k.equals(key)) {
+            characterKey = null; // force the binding to be looked up again
+            updateBinding(0);
+        }
+        fire(Change.WEIGHTS);
+    }
+
+    /** The painted weight map for the current binding, or null (for saving). */
+    public Weights paintedWeights() {
+        return hasPaintedWeights() ? painted.get(key) : null;
+    }
+
+    private RigState rigState() {
+        return new RigState(rig, rotations, selected);
+    }
+
+    private void install(DocumentState d) {
+        if (picture != d.picture() || alphaMask == null) {
+            alphaMask = PictureIO.alphaMask(d.picture());
+        }
+        picture = d.picture();
+        picturePath = d.picturePath();
+        mesh = d.mesh();
+        rig = d.rig();
+        settings = d.settings();
+        rotations = d.rotations().clone();
+        rigChanged();
+        fire(Change.PICTURE);
+        fire(Change.RIG);
+        fire(Change.SETTINGS);
+        refreshDisplay();
+    }
+
+    /** Rebuilds what follows from the rig: joints, the posing skeleton, display arrays, the binding key. */
+    private void rigChanged() {
+        joints = Joints.of(rig);
+        poseSkeleton = new Skeleton(rig);
+        if (segments.length != 4 * rig.boneCount()) {
+            segments = new float[4 * rig.boneCount()];
+        }
+        if (controlPoints.length != 2 * joints.count()) {
+            controlPoints = new float[2 * joints.count()];
+        }
+        key = Binder.Key.of(mesh, alphaMask, rig, settings);
+    }
+
+    /** Rewrites the drawn arrays and mesh positions for the current state; does not allocate. */
+    private void refreshDisplay() {
+        if (gesture == Gesture.JOINT || gesture == Gesture.BONE) {
+            for (int i = 0; i < segments.length; i++) {
+                segments[i] = (float) dragWork[i];
+            }
+            for (int j = 0; j < joints.count(); j++) {
+                int e = joints.firstEnd(j);
+                int o = 4 * (e / 2) + ((e & 1) == 1 ? 2 : 0);
+                controlPoints[2 * j] = (float) dragWork[o];
+                controlPoints[2 * j + 1] = (float) dragWork[o + 1];
+            }
+            mesh.resetToRest();
+        } else if (mode == Mode.FIT) {
+            for (int b = 0; b < rig.boneCount(); b++) {
+                BoneData d = rig.bone(b);
+                segments[4 * b] = (float) d.startX();
+                segments[4 * b + 1] = (float) d.startY();
+                segments[4 * b + 2] = (float) d.endX();
+                segments[4 * b + 3] = (float) d.endY();
+            }
+            joints.writePositions(controlPoints);
+            mesh.resetToRest();
+        } else {
+            boolean bound = isBound();
+            Skeleton s = bound ? character.skeleton() : poseSkeleton;
+            PoseMath.apply(s, previewing ? preview : rotations);
+            s.writeSegments(segments);
+            if (bound) {
+                character.deform();
+            } else {
+                mesh.resetToRest();
+            }
+        }
+        fire(Change.POSE);
+    }
+
+    private void checkBone(int bone) {
+        if (bone < 0 || bone >= rig.boneCount()) {
+            throw new IllegalArgumentException("no bone " + bone + " (the rig has " + rig.boneCount() + ")");
+        }
+    }
+
+    private static double[] fullBox(BufferedImage p) {
+        return new double[]{0, 0, p.getWidth(), p.getHeight()};
+    }
+
+    /** Stops the background binder. */
+    @Override
+    public void close() {
+        binder.close();
+    }
+}

@@ -1,0 +1,201 @@
+package org.posegen.editor;
+
+import java.nio.file.Path;
+import java.util.Iterator;
+import java.util.Set;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import org.posegen.io.AtomicFiles;
+import org.posegen.io.InputException;
+import org.posegen.io.Json;
+import org.posegen.io.PoseIO;
+import org.posegen.io.RigIO;
+import org.posegen.mesh.CanvasBuilder;
+import org.posegen.scene.BindSettings;
+import org.posegen.skeleton.Pose;
+import org.posegen.skeleton.SkeletonData;
+import org.posegen.skinning.BlendMode;
+import org.posegen.skinning.SkinningMethod;
+
+/**
+ * The project file, {@code NAME.posegen}: JSON holding the picture's path relative to the project
+ * file's folder, the rig (in the rig file format), the skinning settings and the current pose (in
+ * the pose file format, absolute angles in degrees).
+ * <pre>{
+ *   "posegen": 1,
+ *   "picture": "hero.png",
+ *   "rig": {"name": "biped", "bones": [...]},
+ *   "skinning": {"method": "gaussian", "sigma": 25.0, "cell": 8, "trim": true},
+ *   "pose": {"name": "current", "angles": {"spine": 90.0, ...}},
+ *   "weights": {"encoding": "sparse-f32-deflate-base64", ...}
+ * }</pre>
+ * {@code sigma} is null when the rig's default is used; {@code skinning.blend} ({@code linear} or
+ * {@code rigid}) is written only when rigid; {@code weights} only when they were painted by hand.
+ */
+public final class ProjectFile {
+    /** The file name extension, without the dot. */
+    public static final String EXTENSION = "posegen";
+    /** The format version this code writes and reads. */
+    public static final int VERSION = 1;
+    private static final Set<String> FIELDS = Set.of("posegen", "picture", "rig", "skinning", "pose", "weights");
+    private static final Set<String> SKINNING_FIELDS = Set.of("method", "sigma", "cell", "trim", "blend");
+
+    /**
+     * A project's content; {@code picture} is absolute (resolved against the project's folder);
+     * {@code weights} is a painted weight map in the {@code WeightsIO} form, or null when the
+     * weights follow from the skinning settings.
+     */
+    public record Project(Path picture, SkeletonData rig, BindSettings settings, Pose pose, JsonNode weights) {
+        public Project(Path picture, SkeletonData rig, BindSettings settings, Pose pose) {
+            this(picture, rig, settings, pose, null);
+        }
+    }
+
+    private ProjectFile() {
+    }
+
+    /**
+     * Reads and validates a project file; the picture itself is not read.
+     *
+     * @throws InputException naming the file and what is wrong
+     */
+    public static Project read(Path file) {
+        JsonNode root = Json.read(file);
+        if (!root.isObject()) {
+            throw new InputException(file, "a project must be a JSON object with \"posegen\", \"picture\", \"rig\", \"skinning\" and \"pose\"");
+        }
+        for (Iterator<String> it = root.fieldNames(); it.hasNext(); ) {
+            String f = it.next();
+            if (!FIELDS.contains(f)) {
+                throw new InputException(file, "unknown field \"" + f + "\" (known: " + String.join(", ", FIELDS) + ")");
+            }
+        }
+        JsonNode version = required(file, root, "posegen");
+        if (!version.isInt() || version.asInt() != VERSION) {
+            throw new InputException(file, "\"posegen\" must be the format version " + VERSION + ", got " + version);
+        }
+        JsonNode pic = required(file, root, "picture");
+        if (!pic.isTextual() || pic.asText().isBlank()) {
+            throw new InputException(file, "\"picture\" must be the picture's path, got " + pic);
+        }
+        Path folder = file.toAbsolutePath().getParent();
+        Path picture = folder.resolve(pic.asText()).normalize();
+        SkeletonData rig = RigIO.parse(file, required(file, root, "rig"));
+        BindSettings settings = skinning(file, required(file, root, "skinning"));
+        JsonNode poseNode = required(file, root, "pose");
+        Pose pose = PoseIO.parse(file, poseNode);
+        for (String bone : pose.anglesDegrees().keySet()) {
+            if (rig.indexOf(bone) < 0) {
+                throw new InputException(file, "the pose names bone '" + bone + "', which the project's rig does not have");
+            }
+        }
+        JsonNode weights = root.get("weights");
+        if (weights != null && weights.isNull()) {
+            weights = null;
+        }
+        if (weights != null && !weights.isObject()) {
+            throw new InputException(file, "\"weights\" must be a painted weight map object, got " + weights.getNodeType());
+        }
+        return new Project(picture, rig, settings, pose, weights);
+    }
+
+    /** Writes a project file atomically; the picture path is stored relative to the file's folder. */
+    public static void write(Path file, Project project) {
+        AtomicFiles.write(file, Json.bytes(toJson(file, project)));
+    }
+
+    /** The JSON tree of a project saved as {@code file}. */
+    public static ObjectNode toJson(Path file, Project p) {
+        ObjectNode root = Json.mapper().createObjectNode();
+        root.put("posegen", VERSION);
+        Path folder = file.toAbsolutePath().getParent();
+        Path pic = p.picture().toAbsolutePath().normalize();
+        String rel;
+        try {
+            rel = folder.relativize(pic).toString();
+        } catch (IllegalArgumentException e) { // another drive or file system: keep it absolute
+            rel = pic.toString();
+        }
+        root.put("picture", rel.replace(java.io.File.separatorChar, '/'));
+        root.set("rig", RigIO.toJson(p.rig()));
+        ObjectNode s = root.putObject("skinning");
+        s.put("method", p.settings().method().id());
+        if (Double.isNaN(p.settings().sigma())) {
+            s.putNull("sigma");
+        } else {
+            s.put("sigma", p.settings().sigma());
+        }
+        s.put("cell", p.settings().cell());
+        s.put("trim", p.settings().trim());
+        if (p.settings().blend() != BlendMode.LINEAR) {
+            s.put("blend", p.settings().blend().id());
+        }
+        root.set("pose", PoseIO.toJson(p.pose()));
+        if (p.weights() != null) {
+            root.set("weights", p.weights());
+        }
+        return root;
+    }
+
+    private static BindSettings skinning(Path file, JsonNode n) {
+        if (!n.isObject()) {
+            throw new InputException(file, "\"skinning\" must be an object with \"method\" and \"sigma\"");
+        }
+        for (Iterator<String> it = n.fieldNames(); it.hasNext(); ) {
+            String f = it.next();
+            if (!SKINNING_FIELDS.contains(f)) {
+                throw new InputException(file, "skinning: unknown field \"" + f + "\" (known: " + String.join(", ", SKINNING_FIELDS) + ")");
+            }
+        }
+        JsonNode m = required(file, n, "method");
+        SkinningMethod method;
+        try {
+            method = SkinningMethod.parse(m.asText());
+        } catch (IllegalArgumentException e) {
+            throw new InputException(file, "skinning: " + e.getMessage());
+        }
+        double sigma = Double.NaN;
+        JsonNode sn = n.get("sigma");
+        if (sn != null && !sn.isNull()) {
+            if (!sn.isNumber() || !(sn.asDouble() > 0) || Double.isInfinite(sn.asDouble())) {
+                throw new InputException(file, "skinning: \"sigma\" must be a positive number of pixels or null, got " + sn);
+            }
+            sigma = sn.asDouble();
+        }
+        double cell = CanvasBuilder.DEFAULT_CELL;
+        JsonNode cn = n.get("cell");
+        if (cn != null && !cn.isNull()) {
+            if (!cn.isNumber() || !(cn.asDouble() >= 1) || cn.asDouble() > 1024) {
+                throw new InputException(file, "skinning: \"cell\" must be a number of pixels from 1 to 1024, got " + cn);
+            }
+            cell = cn.asDouble();
+        }
+        boolean trim = true;
+        JsonNode tn = n.get("trim");
+        if (tn != null && !tn.isNull()) {
+            if (!tn.isBoolean()) {
+                throw new InputException(file, "skinning: \"trim\" must be true or false, got " + tn);
+            }
+            trim = tn.asBoolean();
+        }
+        BlendMode blend = BlendMode.LINEAR;
+        JsonNode bn = n.get("blend");
+        if (bn != null && !bn.isNull()) {
+            try {
+                blend = BlendMode.parse(bn.asText());
+            } catch (IllegalArgumentException e) {
+                throw new InputException(file, "skinning: " + e.getMessage());
+            }
+        }
+        return new BindSettings(method, sigma, cell, trim, blend);
+    }
+
+    private static JsonNode required(Path file, JsonNode obj, String name) {
+        JsonNode n = obj.get(name);
+        if (n == null || n.isNull()) {
+            throw new InputException(file, "missing field \"" + name + "\"");
+        }
+        return n;
+    }
+}

@@ -1,0 +1,164 @@
+package org.posegen.editor.tools;
+
+import org.posegen.editor.EditorModel;
+import org.posegen.editor.Mode;
+import org.posegen.math.Angles;
+import org.posegen.mesh.CanvasMesh;
+import org.posegen.picking.Camera;
+import org.posegen.picking.Picker;
+import org.posegen.picking.RayTriangle;
+import org.posegen.scene.RiggedCharacter;
+
+/**
+ * Rotate counter-clockwise or clockwise (posing): a click turns the bone under the pointer by the
+ * rotation step about its start, children following; a drag turns it live to follow the pointer.
+ * Where no bone is under the pointer, the bone that moves that part of the picture most is taken,
+ * so the picture itself can be grabbed. One click or one drag is one undoable edit.
+ */
+public final class RotateTool extends Tool {
+    private final int direction;
+    private final double[] tuv = new double[3];
+    private int bone = -1;
+    private double pressX, pressY;
+    private double lastAngle;
+    private boolean dragging;
+
+    /** @param counterClockwise the direction a click turns */
+    public RotateTool(boolean counterClockwise) {
+        this.direction = counterClockwise ? 1 : -1;
+    }
+
+    @Override
+    public String id() {
+        return direction > 0 ? "rotate-ccw" : "rotate-cw";
+    }
+
+    @Override
+    public String label() {
+        return direction > 0 ? "Rotate counter-clockwise" : "Rotate clockwise";
+    }
+
+    @Override
+    public Mode mode() {
+        return Mode.POSE;
+    }
+
+    @Override
+    public String hint(ToolContext c) {
+        String dir = direction > 0 ? "counter-clockwise" : "clockwise";
+        String step = new java.text.DecimalFormat("0.###", java.text.DecimalFormatSymbols.getInstance(java.util.Locale.ROOT))
+                .format(Math.toDegrees(c.rotationStep()));
+        if (!c.model().isBound()) {
+            return "Binding the picture to the skeleton... click a bone to turn it " + step + "° " + dir;
+        }
+        return "Posing: click a bone to turn it " + step + "° " + dir + ", drag to turn it freely; arrow keys 1° (Shift 10°)";
+    }
+
+    @Override
+    public CursorKind hoverCursor(ToolContext c, Pointer p) {
+        return boneAt(c, p) >= 0 ? CursorKind.HAND : CursorKind.DEFAULT;
+    }
+
+    @Override
+    public CursorKind dragCursor() {
+        return CursorKind.ROTATE;
+    }
+
+    @Override
+    public void pressed(ToolContext c, Pointer p) {
+        EditorModel m = c.model();
+        m.setMode(Mode.POSE);
+        bone = boneAt(c, p);
+        dragging = false;
+        pressX = p.x();
+        pressY = p.y();
+        m.selectBone(bone);
+        if (bone >= 0) {
+            lastAngle = pointerAngle(c, p);
+        }
+    }
+
+    @Override
+    public void dragged(ToolContext c, Pointer p) {
+        if (bone < 0) {
+            return;
+        }
+        EditorModel m = c.model();
+        if (!dragging) {
+            if (!beyondThreshold(pressX, pressY, p)) {
+                return;
+            }
+            dragging = true;
+            m.beginRotation(bone);
+        }
+        double a = pointerAngle(c, p);
+        if (Double.isNaN(a)) {
+            return; // too close to the bone's start to tell a direction
+        }
+        if (Double.isNaN(lastAngle)) {
+            lastAngle = a;
+            return;
+        }
+        double delta = Angles.shortestRotation(lastAngle, a);
+        lastAngle = a;
+        if (delta != 0) {
+            m.rotateLive(delta);
+        }
+    }
+
+    @Override
+    public void released(ToolContext c, Pointer p) {
+        if (bone < 0) {
+            return;
+        }
+        if (dragging) {
+            c.model().endGesture();
+        } else {
+            c.model().rotateBone(bone, direction * c.rotationStep(), false);
+        }
+        dragging = false;
+        bone = -1;
+    }
+
+    @Override
+    public void cancel(ToolContext c) {
+        dragging = false;
+        bone = -1;
+        super.cancel(c);
+    }
+
+    /** The screen angle from the bone's start to the pointer, or NaN within 2 screen pixels of the start. */
+    private double pointerAngle(ToolContext c, Pointer p) {
+        Camera cam = c.camera();
+        float[] s = c.model().segments();
+        double sx = s[4 * bone], sy = s[4 * bone + 1];
+        double px = cam.toPictureX(p.x()), py = cam.toPictureY(p.y());
+        double d = Math.hypot(px - sx, py - sy) * cam.scale();
+        return d < 2 ? Double.NaN : Angles.boneAngle(sx, sy, px, py);
+    }
+
+    /** The bone under the pointer, else the bone that dominates the picture there, else -1. */
+    private int boneAt(ToolContext c, Pointer p) {
+        Picker.Hit h = c.pick(p.x(), p.y());
+        if (h.kind == Picker.Kind.BONE) {
+            return h.index;
+        }
+        if (h.kind == Picker.Kind.CONTROL_POINT) {
+            return c.model().joints().primaryBone(h.index);
+        }
+        RiggedCharacter ch = c.model().character();
+        if (ch == null || c.model().mode() != Mode.POSE) {
+            return -1;
+        }
+        CanvasMesh mesh = ch.mesh();
+        int t = RayTriangle.lastHit(c.ray(p.x(), p.y()), mesh.positions(), 0f, mesh.triangles(), tuv);
+        if (t < 0) {
+            return -1;
+        }
+        // The corner with the largest barycentric weight is the nearest.
+        double wa = 1 - tuv[1] - tuv[2], wb = tuv[1], wc = tuv[2];
+        int corner = wa >= wb && wa >= wc ? 0 : (wb >= wc ? 1 : 2);
+        int v = mesh.triangles()[3 * t + corner];
+        return ch.weights().dominantBone(v);
+    }
+}

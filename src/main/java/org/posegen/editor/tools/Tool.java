@@ -1,0 +1,55 @@
+package org.posegen.editor.tools;
+
+import org.posegen.editor.Mode;
+
+/**
+ * A pointer tool: what the primary mouse button does on the view. The view calls {@link #pressed},
+ * then any number of {@link #dragged}, then {@link #released} (or {@link #cancel} when the gesture is
+ * interrupted, e.g. by undo or Escape). Panning with the middle button and zooming with the wheel
+ * are the view's own and work with every tool.
+ */
+public abstract class Tool {
+    /** Screen pixels the pointer must move before a press becomes a drag. */
+    public static final double DRAG_THRESHOLD = 3;
+
+    /** A short stable name ("move", "rotate-ccw"), for tests and settings. */
+    public abstract String id();
+
+    /** The name shown to users. */
+    public abstract String label();
+
+    /** One line telling the user what the tool does now, for the status bar. */
+    public abstract String hint(ToolContext c);
+
+    /** The mode the tool works in (it switches the model to it when chosen), or null to keep the current one. */
+    public Mode mode() {
+        return null;
+    }
+
+    /** The cursor over a point when no button is held. */
+    public CursorKind hoverCursor(ToolContext c, Pointer p) {
+        return CursorKind.DEFAULT;
+    }
+
+    /** The cursor while dragging. */
+    public CursorKind dragCursor() {
+        return CursorKind.DEFAULT;
+    }
+
+    public abstract void pressed(ToolContext c, Pointer p);
+
+    public abstract void dragged(ToolContext c, Pointer p);
+
+    public abstract void released(ToolContext c, Pointer p);
+
+    /** Abandons a gesture under way; the default cancels the model's drag. */
+    public void cancel(ToolContext c) {
+        c.model().cancelGesture();
+    }
+
+    /** Whether the pointer moved far enough from (x0, y0) to count as a drag. */
+    protected static boolean beyondThreshold(double x0, double y0, Pointer p) {
+        double dx = p.x() - x0, dy = p.y() - y0;
+        return dx * dx + dy * dy > DRAG_THRESHOLD * DRAG_THRESHOLD;
+    }
+}

@@ -1,0 +1,638 @@
+package org.posegen.editor.ui;
+
+import java.awt.BorderLayout;
+import java.awt.Window;
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.function.Consumer;
+
+import javax.swing.BorderFactory;
+import javax.swing.JButton;
+import javax.swing.JDialog;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import javax.swing.JProgressBar;
+import javax.swing.SwingUtilities;
+import javax.swing.SwingWorker;
+
+import org.posegen.editor.EditorModel;
+import org.posegen.editor.ExportOptions;
+import org.posegen.editor.Exports;
+import org.posegen.editor.Mode;
+import org.posegen.editor.PictureBounds;
+import org.posegen.editor.PoseLibrary;
+import org.posegen.editor.PoseMath;
+import org.posegen.editor.ProjectFile;
+import org.posegen.editor.tools.CameraTool;
+import org.posegen.editor.tools.MoveTool;
+import org.posegen.editor.tools.RotateTool;
+import org.posegen.editor.tools.Tool;
+import org.posegen.io.Home;
+import org.posegen.io.InputException;
+import org.posegen.io.PictureIO;
+import org.posegen.io.PoseIO;
+import org.posegen.io.RigIO;
+import org.posegen.render.OffscreenRenderer;
+import org.posegen.scene.BindSettings;
+import org.posegen.skeleton.Pose;
+import org.posegen.skeleton.SkeletonData;
+import org.posegen.skeleton.SkeletonException;
+import org.posegen.skinning.SkinningMethod;
+
+/**
+ * What the editor's actions do: each method is one user command, working on the model through
+ * its public operations and asking the user through {@link Prompts}. Runs on the event thread;
+ * failures propagate to the calling {@link EditorAction}, which reports them.
+ */
+public final class Commands {
+    /** Choice names for the animation dialog's pose lists. */
+    static final String CURRENT_POSE = "Current pose";
+    static final String REST_POSE = "Rest pose";
+
+    final CameraTool cameraTool = new CameraTool();
+    final MoveTool moveTool = new MoveTool();
+    final RotateTool rotateCcwTool = new RotateTool(true);
+    final RotateTool rotateCwTool = new RotateTool(false);
+    final org.posegen.editor.tools.WeightBrushTool brushTool = new org.posegen.editor.tools.WeightBrushTool();
+
+    private final EditorModel model;
+    private final SceneView view;
+    private final PoseAnimator animator;
+    private final List<Runnable> toolListeners = new ArrayList<>();
+    private final List<Runnable> poseLibraryListeners = new ArrayList<>();
+    private Prompts prompts;
+    private Consumer<String> status = s -> { };
+    private Window window;
+    private RotateTool lastRotateTool = rotateCcwTool;
+    private OffscreenRenderer offscreen;
+    private List<PoseLibrary.Entry> poses = List.of();
+    private Path lastAnimationFolder;
+
+    Commands(EditorModel model, SceneView view, Prompts prompts) {
+        this.model = model;
+        this.view = view;
+        this.prompts = prompts;
+        this.animator = new PoseAnimator(model);
+        refreshPoseLibrary();
+    }
+
+    void setWindow(Window w) {
+        this.window = w;
+    }
+
+    void setStatus(Consumer<String> s) {
+        this.status = s;
+    }
+
+    Prompts prompts() {
+        return prompts;
+    }
+
+    /** Replaces the prompts (GUI tests answer dialogs this way). */
+    void setPrompts(Prompts p) {
+        this.prompts = p;
+    }
+
+    EditorModel model() {
+        return model;
+    }
+
+    SceneView view() {
+        return view;
+    }
+
+    PoseAnimator animator() {
+        return animator;
+    }
+
+    // ------------------------------------------------------------------ tools and view
+
+    List<Tool> tools() {
+        return List.of(cameraTool, moveTool, rotateCcwTool, rotateCwTool, brushTool);
+    }
+
+    void addToolListener(Runnable r) {
+        toolListeners.add(r);
+    }
+
+    void setTool(Tool t) {
+        if (t instanceof RotateTool r) {
+            lastRotateTool = r;
+        }
+        view.setTool(t);
+        toolListeners.forEach(Runnable::run);
+    }
+
+    /** Keeps the active tool in step when the model's mode changes by itself (undo, a pose loaded). */
+    void followMode() {
+        Tool t = view.tool();
+        if (model.mode() == Mode.FIT && t instanceof RotateTool) {
+            setTool(moveTool);
+        } else if (model.mode() == Mode.POSE && t == moveTool) {
+            setTool(lastRotateTool);
+        }
+    }
+
+    void selectBone(int b) {
+        model.selectBone(b);
+    }
+
+    // ------------------------------------------------------------------ edit
+
+    void undo() {
+        animator.stop();
+        view.cancelGesture();
+        model.undo();
+    }
+
+    void redo() {
+        animator.stop();
+        view.cancelGesture();
+        model.redo();
+    }
+
+    // ------------------------------------------------------------------ picture, project, rig
+
+    void importPicture() {
+        Path f = prompts.openFile("Import picture", Prompts.FileKind.PICTURE);
+        if (f != null) {
+            importPicture(f);
+        }
+    }
+
+    void importPicture(Path f) {
+        animator.stop();
+        view.cancelGesture();
+        model.importPicture(f);
+        setTool(moveTool);
+        status.accept("Imported " + f.getFileName() + " (" + model.picture().getWidth() + "x" + model.picture().getHeight()
+                + "): drag the control points onto the joints, then press Auto skinning");
+    }
+
+    void openProject() {
+        if (!confirmDiscard("opening another project")) {
+            return;
+        }
+        Path f = prompts.openFile("Open project", Prompts.FileKind.PROJECT);
+        if (f != null) {
+            openProjectFile(f);
+        }
+    }
+
+    /** Opens a project without asking about unsaved changes (the caller has). */
+    void openProjectFile(Path f) {
+        animator.stop();
+        view.cancelGesture();
+        model.openProject(f);
+        setTool(lastRotateTool);
+        view.fitPicture();
+        status.accept("Opened " + f.getFileName());
+    }
+
+    /** Saves to the project file, asking for one if there is none. @return whether it was saved */
+    boolean saveProject() {
+        if (model.projectFile() == null) {
+            return saveProjectAs();
+        }
+        model.saveProject(model.projectFile());
+        status.accept("Saved " + model.projectFile().getFileName());
+        return true;
+    }
+
+    boolean saveProjectAs() {
+        Path suggestion = model.projectFile();
+        if (suggestion == null) {
+            suggestion = outputFolder().resolve(baseName() + "." + ProjectFile.EXTENSION);
+        }
+        Path f = prompts.saveFile("Save project as", Prompts.FileKind.PROJECT, suggestion);
+        if (f == null) {
+            return false;
+        }
+        model.saveProject(f);
+        status.accept("Saved " + f.getFileName());
+        return true;
+    }
+
+    /**
+     * Asks about unsaved changes before {@code action}.
+     *
+     * @return true if the caller may go on (saved, discarded, or nothing to save)
+     */
+    boolean confirmDiscard(String action) {
+        if (!model.isDirty()) {
+            return true;
+        }
+        return switch (prompts.unsavedChanges(documentName(), action)) {
+            case SAVE -> saveProject();
+            case DISCARD -> true;
+            case CANCEL -> false;
+        };
+    }
+
+    String documentName() {
+        return model.projectFile() == null ? "Untitled" : model.projectFile().getFileName().toString();
+    }
+
+    void loadRig() {
+        Path f = prompts.openFile("Load rig", Prompts.FileKind.RIG);
+        if (f == null) {
+            return;
+        }
+        SkeletonData rig = RigIO.read(f);
+        animator.stop();
+        model.replaceRig(rig, "Load rig " + f.getFileName());
+        setTool(moveTool);
+        status.accept("Loaded rig " + rig.name() + " (" + rig.boneCount() + " bones) from " + f.getFileName());
+    }
+
+    void saveRig() {
+        Path suggestion = outputFolder().resolve(baseName() + ".rig.json");
+        Path f = prompts.saveFile("Save rig", Prompts.FileKind.RIG, suggestion);
+        if (f != null) {
+            RigIO.write(f, model.rig());
+            status.accept("Saved rig to " + f.getFileName());
+        }
+    }
+
+    /** Places the default biped over the picture's opaque area again. */
+    void placeBiped() {
+        SkeletonData template = RigIO.read(Home.defaultRig());
+        BufferedImage fittedTo = PictureIO.read(Home.defaultPicture());
+        double[] box = PictureBounds.opaqueBox(fittedTo);
+        animator.stop();
+        model.placeRig(template, box, "Place biped over picture");
+        setTool(moveTool);
+    }
+
+    // ------------------------------------------------------------------ skeleton
+
+    void addBone() {
+        if (model.selectedBone() < 0) {
+            throw new IllegalStateException("select the bone the new bone should hang from first");
+        }
+        animator.stop();
+        model.addBone();
+        setTool(moveTool);
+        status.accept("Added " + model.rig().bone(model.selectedBone()).name() + ": drag its end control point into place");
+    }
+
+    void deleteBone() {
+        int b = model.selectedBone();
+        if (b < 0) {
+            throw new IllegalStateException("select the bone to delete first");
+        }
+        animator.stop();
+        String name = model.rig().bone(b).name();
+        model.deleteBone(b);
+        setTool(moveTool);
+        status.accept("Deleted " + name);
+    }
+
+    void renameBone() {
+        int b = model.selectedBone();
+        if (b < 0) {
+            throw new IllegalStateException("select the bone to rename first");
+        }
+        String n = prompts.askText("Rename bone", "New name for " + model.rig().bone(b).name() + ":", model.rig().bone(b).name());
+        if (n != null) {
+            renameBone(b, n);
+        }
+    }
+
+    void renameBone(int b, String name) {
+        try {
+            model.renameBone(b, name);
+        } catch (SkeletonException e) {
+            prompts.failed("Rename bone", e);
+        }
+    }
+
+    // ------------------------------------------------------------------ posing
+
+    void rotateSelected(double degrees) {
+        int b = model.selectedBone();
+        if (b < 0) {
+            status.accept("Select a bone first: click it, or pick it in the list on the right");
+            return;
+        }
+        animator.stop();
+        model.rotateBone(b, Math.toRadians(degrees), true);
+        followMode();
+    }
+
+    void setAngle(int bone, double degrees) {
+        animator.stop();
+        model.setBoneAngle(bone, Math.toRadians(degrees));
+        followMode();
+    }
+
+    List<PoseLibrary.Entry> poses() {
+        return poses;
+    }
+
+    void addPoseLibraryListener(Runnable r) {
+        poseLibraryListeners.add(r);
+    }
+
+    void refreshPoseLibrary() {
+        poses = PoseLibrary.list(Home.storedPoses(), Home.userPoses());
+        poseLibraryListeners.forEach(Runnable::run);
+    }
+
+    /** Loads a stored pose, animating the skeleton into it. */
+    void loadPose(PoseLibrary.Entry e) {
+        Pose p = PoseIO.read(e.file());
+        double[] from = model.mode() == Mode.FIT ? new double[model.rig().boneCount()] : model.rotations();
+        try {
+            model.loadPose(p);
+        } catch (SkeletonException ex) {
+            throw new InputException(e.file(), ex.getMessage(), ex);
+        }
+        followMode();
+        animator.animate(from, model.rotations());
+        status.accept("Pose " + p.name());
+    }
+
+    void resetPose() {
+        double[] from = model.mode() == Mode.FIT ? new double[model.rig().boneCount()] : model.rotations();
+        if (model.mode() == Mode.FIT) {
+            model.setMode(Mode.POSE);
+        }
+        model.resetPose();
+        followMode();
+        animator.animate(from, model.rotations());
+    }
+
+    void savePose() {
+        Path folder = Home.userPoses();
+        try {
+            Files.createDirectories(folder);
+        } catch (java.io.IOException e) {
+            throw new InputException(folder, "cannot create the pose folder (" + e.getMessage() + ")", e);
+        }
+        Path f = prompts.saveFile("Save pose", Prompts.FileKind.POSE, folder.resolve("my-pose.json"));
+        if (f == null) {
+            return;
+        }
+        String name = f.getFileName().toString().replaceFirst("\\.json$", "");
+        PoseIO.write(f, model.currentPose(name));
+        refreshPoseLibrary();
+        status.accept("Saved pose " + name + " to " + f);
+    }
+
+    // ------------------------------------------------------------------ skinning
+
+    /**
+     * Auto skinning: binds with the given method and sigma (NaN: the rig's default) and goes to
+     * posing.
+     */
+    void autoSkinning(SkinningMethod method, double sigma) {
+        animator.stop();
+        BindSettings s = model.settings().withMethod(method).withSigma(sigma);
+        model.setSkinning(s);
+        setTool(lastRotateTool);
+        status.accept("Auto skinning (" + s.method().id() + "): now click a pose button, or drag a bone to pose it");
+    }
+
+    void setReach(int bone, double reach) {
+        animator.stop();
+        model.setBoneReach(bone, reach);
+        status.accept("Reach of " + model.rig().bone(bone).name() + " set; binding again…");
+    }
+
+    void setOrder(int bone, int order) {
+        animator.stop();
+        model.setBoneOrder(bone, order);
+    }
+
+    void setBlend(org.posegen.skinning.BlendMode mode) {
+        animator.stop();
+        model.setBlendMode(mode);
+        status.accept(mode == org.posegen.skinning.BlendMode.RIGID
+                ? "Rigid blending: bent joints turn instead of collapsing"
+                : "Linear blending (the thesis's linear blend skinning)");
+    }
+
+    // ------------------------------------------------------------------ export
+
+    OffscreenRenderer offscreen() {
+        if (offscreen == null) {
+            offscreen = new OffscreenRenderer();
+        }
+        return offscreen;
+    }
+
+    /**
+     * Where exports go by default: next to the project, else next to the picture, unless that is
+     * Posegen's own installation (the default character), then the user's home folder.
+     */
+    Path outputFolder() {
+        if (model.projectFile() != null) {
+            return model.projectFile().toAbsolutePath().getParent();
+        }
+        Path home = Path.of(System.getProperty("user.home"));
+        if (model.picturePath() == null) {
+            return home;
+        }
+        Path dir = model.picturePath().toAbsolutePath().getParent();
+        return dir.startsWith(Home.dir().toAbsolutePath()) ? home : dir;
+    }
+
+    /** The name exports are derived from: the project's, else the picture's. */
+    private String baseName() {
+        Path base = model.projectFile() != null ? model.projectFile() : model.picturePath();
+        return base == null ? "posegen" : stem(base);
+    }
+
+    void exportPng() {
+        Path suggestion = outputFolder().resolve(baseName() + "_posed.png");
+        ExportOptions defaults = new ExportOptions(1, false, false);
+        Prompts.PngRequest r = prompts.exportPng(suggestion, defaults, model.picture().getWidth(), model.picture().getHeight());
+        if (r == null) {
+            return;
+        }
+        exportPng(r.file(), r.options());
+    }
+
+    void exportPng(Path file, ExportOptions o) {
+        animator.stop();
+        BufferedImage img = Exports.renderCurrent(model, offscreen(), o);
+        org.posegen.io.AtomicFiles.writePng(file, img);
+        status.accept("Exported " + file.getFileName() + " (" + img.getWidth() + "x" + img.getHeight() + ")");
+    }
+
+    /** The names offered as start and target of an animation. */
+    List<String> animationPoseChoices() {
+        List<String> r = new ArrayList<>();
+        r.add(CURRENT_POSE);
+        r.add(REST_POSE);
+        for (PoseLibrary.Entry e : poses) {
+            r.add(e.label());
+        }
+        return r;
+    }
+
+    void exportAnimation() {
+        animator.stop();
+        Path folder = lastAnimationFolder;
+        if (folder == null) {
+            folder = outputFolder().resolve(baseName() + "_frames");
+        }
+        String target = poses.isEmpty() ? REST_POSE : poses.get(poses.size() > 4 ? 4 : 0).label();
+        Prompts.AnimationRequest d = new Prompts.AnimationRequest(folder, "frame", 24, CURRENT_POSE, target,
+                new ExportOptions(1, false, false));
+        Prompts.AnimationRequest r = prompts.exportAnimation(d, animationPoseChoices());
+        if (r == null) {
+            return;
+        }
+        lastAnimationFolder = r.folder();
+        Exports.Animation job = new Exports.Animation(model, rotationsOf(r.startPose()), rotationsOf(r.targetPose()),
+                r.frames(), r.folder(), r.prefix(), r.options());
+        if (job.wouldOverwrite() && !prompts.confirm("Export animation",
+                "Frames named " + r.prefix() + "_….png already exist in " + r.folder() + ". Replace them?")) {
+            return;
+        }
+        runAnimation(job, r.folder());
+    }
+
+    /** Local rotations for a pose choice of the animation dialog. */
+    double[] rotationsOf(String choice) {
+        if (CURRENT_POSE.equals(choice)) {
+            return model.rotations();
+        }
+        if (REST_POSE.equals(choice)) {
+            return new double[model.rig().boneCount()];
+        }
+        for (PoseLibrary.Entry e : poses) {
+            if (e.label().equals(choice)) {
+                Pose p = PoseIO.read(e.file());
+                try {
+                    return PoseMath.rotationsFor(model.rig(), p);
+                } catch (SkeletonException ex) {
+                    throw new InputException(e.file(), ex.getMessage(), ex);
+                }
+            }
+        }
+        throw new IllegalArgumentException("no pose named '" + choice + "'");
+    }
+
+    /** Runs the export on a worker thread behind a modal progress dialog with a cancel button. */
+    private void runAnimation(Exports.Animation job, Path folder) {
+        OffscreenRenderer renderer = offscreen();
+        JDialog dialog = new JDialog(window, "Exporting animation", java.awt.Dialog.ModalityType.APPLICATION_MODAL);
+        dialog.setName("export.progress");
+        JProgressBar bar = new JProgressBar(0, job.frames());
+        bar.setStringPainted(true);
+        bar.setName("export.progressBar");
+        JLabel label = new JLabel("Frame 0 of " + job.frames());
+        JButton cancel = new JButton("Cancel");
+        cancel.setName("export.cancel");
+        AtomicBoolean cancelled = new AtomicBoolean();
+        cancel.addActionListener(e -> {
+            cancelled.set(true);
+            cancel.setEnabled(false);
+            label.setText("Stopping…");
+        });
+        JPanel p = new JPanel(new BorderLayout(8, 8));
+        p.setBorder(BorderFactory.createEmptyBorder(14, 14, 14, 14));
+        p.add(label, BorderLayout.NORTH);
+        p.add(bar, BorderLayout.CENTER);
+        JPanel south = new JPanel(new java.awt.FlowLayout(java.awt.FlowLayout.RIGHT, 0, 0));
+        south.add(cancel);
+        p.add(south, BorderLayout.SOUTH);
+        dialog.setContentPane(p);
+        dialog.setDefaultCloseOperation(JDialog.DO_NOTHING_ON_CLOSE);
+        dialog.pack();
+        dialog.setSize(Math.max(360, dialog.getWidth()), dialog.getHeight());
+        dialog.setLocationRelativeTo(window);
+
+        SwingWorker<Integer, Integer> worker = new SwingWorker<>() {
+            @Override
+            protected Integer doInBackground() {
+                return job.run(renderer, k -> publish(k), cancelled::get);
+            }
+
+            @Override
+            protected void process(List<Integer> chunks) {
+                int k = chunks.get(chunks.size() - 1);
+                bar.setValue(k);
+                if (!cancelled.get()) {
+                    label.setText("Frame " + k + " of " + job.frames());
+                }
+            }
+
+            @Override
+            protected void done() {
+                dialog.dispose();
+                try {
+                    int n = get();
+                    status.accept(cancelled.get() ? "Export cancelled after " + n + " of " + job.frames() + " frames"
+                            : "Wrote " + n + " frames to " + folder);
+                } catch (java.util.concurrent.ExecutionException e) {
+                    prompts.failed("Export animation", e.getCause());
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        };
+        worker.execute();
+        dialog.setVisible(true); // modal: returns when done() disposes it
+    }
+
+    // ------------------------------------------------------------------ help and quit
+
+    void quickStart() {
+        prompts.inform("Quick start", String.join("\n",
+                "1. File > Import Picture (Ctrl+I), or drop a PNG onto the window.",
+                "   The biped skeleton is placed over the character.",
+                "2. Fit it: with Move bone positions (M), drag the yellow control points onto the",
+                "   joints; drag a bone's middle to move it with its children.",
+                "3. Press Auto skinning (Ctrl+B): the picture is bound to the bones.",
+                "4. Pose: click a pose button (wave, walk, ...), or with the rotate tools (Q, E)",
+                "   click a bone to turn it 3°, drag it to turn it freely; arrow keys turn the",
+                "   selected bone 1° (Shift: 10°). Type an angle in the panel on the right.",
+                "5. File > Export PNG (Ctrl+E), or Export Animation (Ctrl+Shift+E).",
+                "",
+                "Wheel: zoom. Middle button (or the Camera tool, C): pan. Ctrl+Z / Ctrl+Y: undo / redo."));
+    }
+
+    void about() {
+        prompts.inform("About Posegen", "Posegen 0.1\nSkeleton-based posing and animation of flat 2D character pictures.\n"
+                + "OpenGL: " + org.posegen.render.GlSupport.description());
+    }
+
+    /** Frees the offscreen renderer. */
+    void close() {
+        animator.stop();
+        if (offscreen != null) {
+            offscreen.close();
+            offscreen = null;
+        }
+    }
+
+    static String stem(Path p) {
+        String n = p.getFileName().toString();
+        int dot = n.lastIndexOf('.');
+        return dot > 0 ? n.substring(0, dot) : n;
+    }
+
+    /** A number for display without needless decimals: 3, 2.5, 0.125. */
+    static String degrees(double d) {
+        java.text.DecimalFormat f = new java.text.DecimalFormat("0.###", java.text.DecimalFormatSymbols.getInstance(Locale.ROOT));
+        return f.format(d);
+    }
+
+    /** Runs on the event thread now if already there, else later. */
+    static void onEdt(Runnable r) {
+        if (SwingUtilities.isEventDispatchThread()) {
+            r.run();
+        } else {
+            SwingUtilities.invokeLater(r);
+        }
+    }
+}

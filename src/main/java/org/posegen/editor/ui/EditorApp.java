@@ -1,0 +1,237 @@
+package org.posegen.editor.ui;
+
+import java.awt.Graphics2D;
+import java.awt.GraphicsEnvironment;
+import java.awt.RenderingHints;
+import java.awt.image.BufferedImage;
+import java.lang.reflect.InvocationTargetException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.atomic.AtomicReference;
+
+import javax.swing.JOptionPane;
+import javax.swing.SwingUtilities;
+
+import com.formdev.flatlaf.FlatDarkLaf;
+import org.posegen.editor.Binder;
+import org.posegen.editor.DocumentState;
+import org.posegen.editor.EditorModel;
+import org.posegen.editor.Mode;
+import org.posegen.editor.PictureBounds;
+import org.posegen.editor.ProjectFile;
+import org.posegen.editor.RigEdits;
+import org.posegen.io.Home;
+import org.posegen.io.InputException;
+import org.posegen.io.PictureIO;
+import org.posegen.io.RigIO;
+import org.posegen.mesh.CanvasMesh;
+import org.posegen.render.GlSupport;
+import org.posegen.scene.BindSettings;
+import org.posegen.skeleton.BoneData;
+import org.posegen.skeleton.SkeletonData;
+
+/**
+ * Starts the editor: look and feel, the uncaught-exception handler, the first document (the default
+ * character bound and ready to pose, a picture with the biped placed over it and ready to fit, or
+ * a project), the window; then waits until the window is closed.
+ */
+public final class EditorApp {
+    /**
+     * How to start.
+     *
+     * @param file       a picture or a {@code .posegen} project to open, or null for the default character
+     * @param benchFrames when positive: drag a bone programmatically for that many frames, print the
+     *                   frame times, and close
+     * @param dense      use a 640x480 canvas of 153,600 triangles (the thesis's large case)
+     */
+    public record Options(Path file, int benchFrames, boolean dense) {
+        public static Options interactive(Path file) {
+            return new Options(file, 0, false);
+        }
+    }
+
+    private EditorApp() {
+    }
+
+    /**
+     * Opens the editor and returns when its window has been closed.
+     *
+     * @throws InputException for a bad picture or project file
+     * @throws IllegalStateException when there is no display or no usable OpenGL
+     */
+    public static void launch(Options o) {
+        if (GraphicsEnvironment.isHeadless()) {
+            throw new IllegalStateException("the editor needs a display; on a machine without one run it under xvfb-run,"
+                    + " or use the render and animate commands");
+        }
+        if (!GlSupport.isAvailable()) {
+            throw new IllegalStateException("the editor needs OpenGL " + GlSupport.MIN_MAJOR + "." + GlSupport.MIN_MINOR
+                    + ": " + GlSupport.unavailableReason());
+        }
+        installUncaughtHandler();
+        CountDownLatch closed = new CountDownLatch(1);
+        AtomicReference<EditorWindow> window = new AtomicReference<>();
+        AtomicReference<RuntimeException> failure = new AtomicReference<>();
+        onEdt(() -> {
+            FlatDarkLaf.setup();
+            try {
+                EditorWindow w = open(o);
+                w.setOnClosed(closed::countDown);
+                w.setVisible(true);
+                window.set(w);
+            } catch (RuntimeException e) {
+                failure.set(e);
+                closed.countDown();
+            }
+        });
+        if (failure.get() != null) {
+            throw failure.get();
+        }
+        if (o.benchFrames() > 0) {
+            EditorBenchmark.Result r = EditorBenchmark.run(window.get(), o.benchFrames());
+            System.out.println(r.report());
+            onEdt(() -> window.get().dispose());
+        }
+        try {
+            closed.await();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    /** Builds the model and window for the options; on the event thread. */
+    static EditorWindow open(Options o) {
+        EditorModel model;
+        if (o.dense()) {
+            model = new EditorModel(SwingUtilities::invokeLater, denseDocument(), Mode.POSE);
+            model.bindNow();
+        } else if (o.file() == null) {
+            model = new EditorModel(SwingUtilities::invokeLater, defaultDocument(), Mode.POSE);
+            model.bindNow();
+        } else if (o.file().getFileName().toString().toLowerCase(Locale.ROOT).endsWith("." + ProjectFile.EXTENSION)) {
+            model = new EditorModel(SwingUtilities::invokeLater, defaultDocument(), Mode.POSE);
+            try {
+                model.openProject(o.file());
+                model.bindNow();
+            } catch (RuntimeException e) {
+                model.close();
+                throw e;
+            }
+        } else {
+            model = new EditorModel(SwingUtilities::invokeLater, pictureDocument(o.file()), Mode.FIT);
+        }
+        EditorWindow w = new EditorWindow(model);
+        if (model.mode() == Mode.FIT) {
+            w.showStatus("The biped is placed over the picture: drag the yellow control points onto its joints, then press Auto skinning");
+        }
+        return w;
+    }
+
+    /** The default character and its fitted rig, from the installation's assets. */
+    public static DocumentState defaultDocument() {
+        Path pic = Home.defaultPicture();
+        BufferedImage img = PictureIO.read(pic);
+        SkeletonData rig = RigIO.read(Home.defaultRig());
+        BindSettings s = BindSettings.defaults();
+        return new DocumentState(img, pic.toAbsolutePath(), mesh(pic, img, s), rig, s, new double[rig.boneCount()]);
+    }
+
+    /**
+     * A picture with the default biped placed over its opaque area: the rig, fitted to the
+     * default picture's opaque box, is scaled and moved onto the picture's.
+     */
+    public static DocumentState pictureDocument(Path file) {
+        BufferedImage img = PictureIO.read(file);
+        double[] box = PictureBounds.opaqueBox(img);
+        if (box == null) {
+            throw new InputException(file, "the picture is fully transparent: there is nothing to fit a skeleton to");
+        }
+        SkeletonData template = RigIO.read(Home.defaultRig());
+        double[] fitted = PictureBounds.opaqueBox(PictureIO.read(Home.defaultPicture()));
+        SkeletonData rig = RigEdits.placeOver(template, fitted, box);
+        BindSettings s = BindSettings.defaults();
+        return new DocumentState(img, file.toAbsolutePath(), mesh(file, img, s), rig, s, new double[rig.boneCount()]);
+    }
+
+    /**
+     * The thesis's large canvas: the default character letterboxed into 640x480, meshed without
+     * trimming in 2-pixel squares, 320 x 240 squares = 153,600 triangles.
+     */
+    public static DocumentState denseDocument() {
+        BufferedImage src = PictureIO.read(Home.defaultPicture());
+        SkeletonData rig = RigIO.read(Home.defaultRig());
+        int w = 640, h = 480;
+        double s = Math.min((double) w / src.getWidth(), (double) h / src.getHeight());
+        int sw = (int) Math.round(src.getWidth() * s), sh = (int) Math.round(src.getHeight() * s);
+        int ox = (w - sw) / 2, oy = (h - sh) / 2;
+        BufferedImage pic = new BufferedImage(w, h, BufferedImage.TYPE_INT_ARGB);
+        Graphics2D g = pic.createGraphics();
+        g.setRenderingHint(RenderingHints.KEY_INTERPOLATION, RenderingHints.VALUE_INTERPOLATION_BILINEAR);
+        g.drawImage(src, ox, oy, sw, sh, null);
+        g.dispose();
+        List<BoneData> bones = new ArrayList<>();
+        for (BoneData b : rig.bones()) {
+            bones.add(b.withPositions(ox + s * b.startX(), oy + s * b.startY(), ox + s * b.endX(), oy + s * b.endY()));
+        }
+        SkeletonData fitted = rig.withBones(bones);
+        BindSettings settings = new BindSettings(BindSettings.defaults().method(), Double.NaN, 2, false);
+        CanvasMesh m = Binder.meshFor(pic, settings);
+        Path file;
+        try { // a project saved from it must refer to this very picture
+            file = java.nio.file.Files.createTempFile("posegen-dense-", ".png");
+            file.toFile().deleteOnExit();
+            org.posegen.io.AtomicFiles.writePng(file, pic);
+        } catch (java.io.IOException e) {
+            throw new IllegalStateException("cannot write the dense test picture: " + e.getMessage(), e);
+        }
+        return new DocumentState(pic, file, m, fitted, settings, new double[fitted.boneCount()]);
+    }
+
+    private static CanvasMesh mesh(Path file, BufferedImage img, BindSettings s) {
+        try {
+            return Binder.meshFor(img, s);
+        } catch (IllegalArgumentException e) {
+            throw new InputException(file, e.getMessage(), e);
+        }
+    }
+
+    /** Reports exceptions no action caught: a dialog for the user, the trace on stderr for a bug report. */
+    static void installUncaughtHandler() {
+        Thread.setDefaultUncaughtExceptionHandler((t, e) -> {
+            System.err.println("posegen: unexpected error on thread " + t.getName() + ":");
+            e.printStackTrace();
+            if (!GraphicsEnvironment.isHeadless()) {
+                SwingUtilities.invokeLater(() -> JOptionPane.showMessageDialog(null,
+                        "Something went wrong: " + SwingPrompts.message(e)
+                                + "\nThe editor keeps running; if this happens again, please report it.",
+                        "Unexpected error", JOptionPane.ERROR_MESSAGE));
+            }
+        });
+    }
+
+    /** Runs on the event thread and waits; rethrows what it threw. */
+    static void onEdt(Runnable r) {
+        if (SwingUtilities.isEventDispatchThread()) {
+            r.run();
+            return;
+        }
+        try {
+            SwingUtilities.invokeAndWait(r);
+        } catch (InvocationTargetException e) {
+            Throwable c = e.getCause();
+            if (c instanceof RuntimeException re) {
+                throw re;
+            }
+            if (c instanceof Error err) {
+                throw err;
+            }
+            throw new IllegalStateException(c);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("interrupted", e);
+        }
+    }
+}

@@ -1,0 +1,75 @@
+package org.posegen.editor.ui;
+
+import javax.swing.Timer;
+
+import org.posegen.editor.EditorModel;
+import org.posegen.editor.PoseMath;
+
+/**
+ * Tweens the view from one pose to the one just committed (a stored pose loaded, the rest pose
+ * restored) with a short Swing timer, through {@link EditorModel#previewRotations}. Anything that
+ * ends the model's preview (an edit, undo, a drag) stops the tween.
+ */
+final class PoseAnimator {
+    /** Length of a tween. */
+    static final int DURATION_MS = 320;
+    private static final int TICK_MS = 15;
+
+    private final EditorModel model;
+    private final Timer timer;
+    private double[] from;
+    private double[] to;
+    private double[] work;
+    private long startNanos;
+    private boolean started;
+
+    PoseAnimator(EditorModel model) {
+        this.model = model;
+        this.timer = new Timer(TICK_MS, e -> tick());
+        timer.setCoalesce(true);
+    }
+
+    /** Animates from {@code fromRotations} to {@code toRotations} (the model's committed pose). */
+    void animate(double[] fromRotations, double[] toRotations) {
+        stop();
+        if (fromRotations.length != toRotations.length) {
+            return; // the skeleton changed shape: nothing to tween
+        }
+        from = fromRotations.clone();
+        to = toRotations.clone();
+        work = new double[to.length];
+        startNanos = System.nanoTime();
+        started = false;
+        tick();
+        timer.start();
+    }
+
+    boolean isRunning() {
+        return timer.isRunning();
+    }
+
+    /** Stops the tween and shows the committed pose. */
+    void stop() {
+        if (timer.isRunning()) {
+            timer.stop();
+            model.endPreview();
+        }
+    }
+
+    private void tick() {
+        if (started && !model.isPreviewing()) { // something else took over
+            timer.stop();
+            return;
+        }
+        double t = Math.min(1, (System.nanoTime() - startNanos) / (DURATION_MS * 1e6));
+        if (t >= 1 || work.length != model.rig().boneCount()) {
+            timer.stop();
+            model.endPreview();
+            return;
+        }
+        double eased = t * t * (3 - 2 * t);
+        PoseMath.interpolate(from, to, eased, work);
+        model.previewRotations(work);
+        started = true;
+    }
+}

@@ -1,0 +1,509 @@
+package org.posegen.editor.ui;
+
+import java.awt.Cursor;
+import java.awt.Graphics;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import java.awt.event.MouseWheelEvent;
+import java.util.ArrayList;
+import java.util.List;
+
+import javax.swing.SwingUtilities;
+
+import com.jogamp.opengl.GL;
+import com.jogamp.opengl.GLAutoDrawable;
+import com.jogamp.opengl.GLCapabilities;
+import com.jogamp.opengl.GLEventListener;
+import com.jogamp.opengl.awt.GLJPanel;
+import org.posegen.editor.Change;
+import org.posegen.editor.EditorModel;
+import org.posegen.editor.Mode;
+import org.posegen.editor.ModelListener;
+import org.posegen.editor.tools.CursorKind;
+import org.posegen.editor.tools.Pointer;
+import org.posegen.editor.tools.Tool;
+import org.posegen.editor.tools.ToolContext;
+import org.posegen.picking.Camera;
+import org.posegen.picking.Picker;
+import org.posegen.picking.Ray;
+import org.posegen.render.GlSupport;
+import org.posegen.render.RenderStyle;
+import org.posegen.render.SceneRenderer;
+
+/**
+ * The JOGL view: a {@link GLJPanel} drawing the model with {@link SceneRenderer}, a {@link Camera}
+ * for pan and zoom, and the pointer routed to the active {@link Tool}. The middle button pans and
+ * the wheel zooms with every tool. Drawing reads the model's live arrays and allocates nothing.
+ */
+public final class SceneView implements ToolContext, ModelListener {
+    /** Background of the view around and behind the picture. */
+    static final int BACKGROUND = 0xFF2B2D30;
+    /** Margin around the picture when fitting it into the view, screen pixels. */
+    static final double FIT_MARGIN = 28;
+    /** Zoom factor per wheel notch. */
+    static final double WHEEL_ZOOM = 1.15;
+
+    private final EditorModel model;
+    private final GlView panel;
+    private final Camera camera = new Camera();
+    private final Picker picker = new Picker(5f, 14f);
+    private final Ray ray = new Ray();
+    private final Picker.Hit hit = new Picker.Hit();
+    private final SceneRenderer renderer = new SceneRenderer();
+    private final RenderStyle style = new RenderStyle().background(BACKGROUND).controlPointSizePx(10f);
+    private final FrameTimes frameTimes = new FrameTimes(600);
+    private final List<Runnable> viewListeners = new ArrayList<>();
+    private final Reporter reporter;
+
+    private Tool tool;
+    private double rotationStep = Math.toRadians(3);
+    private boolean showBones = true;
+    private boolean showWireframe;
+    private boolean showWeights;
+    private float[] heat = new float[0];
+    private boolean heatStale = true;
+    private int[] uploadedOrder;
+    private boolean pictureChanged = true;
+    private boolean meshChanged = true;
+    private boolean fitPending = true;
+    private boolean glFailed;
+    private boolean panning;
+    private boolean toolPressed;
+    private int lastX;
+    private int lastY;
+
+    public SceneView(EditorModel model, Tool initialTool, Reporter reporter) {
+        this.model = model;
+        this.tool = initialTool;
+        this.reporter = reporter;
+        GLCapabilities caps = new GLCapabilities(GlSupport.profile());
+        panel = new GlView(caps, frameTimes);
+        panel.setFocusable(true);
+        panel.addGLEventListener(new Listener());
+        Mouse mouse = new Mouse();
+        panel.addMouseListener(mouse);
+        panel.addMouseMotionListener(mouse);
+        panel.addMouseWheelListener(mouse);
+        panel.setPreferredSize(new java.awt.Dimension(900, 700));
+        model.addListener(this);
+    }
+
+    /** The Swing component. */
+    public GLJPanel component() {
+        return panel;
+    }
+
+    // ------------------------------------------------------------------ ToolContext
+
+    @Override
+    public EditorModel model() {
+        return model;
+    }
+
+    @Override
+    public Camera camera() {
+        return camera;
+    }
+
+    @Override
+    public Picker.Hit pick(double screenX, double screenY) {
+        camera.ray(screenX, screenY, ray);
+        float[] bones = showBones || model.mode() == Mode.FIT ? model.segments() : null;
+        return picker.pick(ray, camera.unitsPerPixel(), model.controlPoints(), bones, model.selectedBone(), hit);
+    }
+
+    @Override
+    public Ray ray(double screenX, double screenY) {
+        return camera.ray(screenX, screenY, ray);
+    }
+
+    @Override
+    public double rotationStep() {
+        return rotationStep;
+    }
+
+    @Override
+    public void repaint() {
+        panel.repaint();
+        for (Runnable r : viewListeners) {
+            r.run();
+        }
+    }
+
+    // ------------------------------------------------------------------ settings
+
+    public Tool tool() {
+        return tool;
+    }
+
+    /** Makes {@code t} the active tool, abandoning a gesture of the previous one. */
+    public void setTool(Tool t) {
+        if (t == tool) {
+            return;
+        }
+        if (toolPressed) {
+            tool.cancel(this);
+            toolPressed = false;
+        }
+        tool = t;
+        if (t.mode() != null) {
+            model.setMode(t.mode());
+        }
+        panel.setCursor(Cursor.getDefaultCursor());
+        repaint();
+    }
+
+    /** Abandons the gesture under way, if any (before undo, on Escape). */
+    public void cancelGesture() {
+        if (toolPressed) {
+            tool.cancel(this);
+            toolPressed = false;
+        }
+        panning = false;
+    }
+
+    public void setRotationStep(double radians) {
+        if (!(radians > 0) || radians > Math.PI) {
+            throw new IllegalArgumentException("the rotation step must be between 0 and 180 degrees, got " + Math.toDegrees(radians));
+        }
+        rotationStep = radians;
+        repaint();
+    }
+
+    public boolean showBones() {
+        return showBones;
+    }
+
+    public void setShowBones(boolean show) {
+        showBones = show;
+        repaint();
+    }
+
+    public boolean showWireframe() {
+        return showWireframe;
+    }
+
+    public void setShowWireframe(boolean show) {
+        showWireframe = show;
+        repaint();
+    }
+
+    public boolean showWeights() {
+        return showWeights;
+    }
+
+    /** Shows the weight map as a heat map over the picture. */
+    public void setShowWeights(boolean show) {
+        showWeights = show;
+        heatStale = true;
+        repaint();
+    }
+
+    /** The heat map colours in use (r g b a per vertex), recomputed if stale; for tests. */
+    float[] heatMap() {
+        updateHeat();
+        return heat;
+    }
+
+    /**
+     * Recomputes the heat map: with a bone selected, its weight at every vertex on a blue (0) to
+     * red (1) ramp; otherwise each vertex in the colour of the bone that moves it most. Runs when
+     * weights or the selection change, not per frame.
+     */
+    private void updateHeat() {
+        if (!heatStale) {
+            return;
+        }
+        org.posegen.scene.RiggedCharacter ch = model.character();
+        int n = model.mesh().vertexCount();
+        if (heat.length != 4 * n) {
+            heat = new float[4 * n];
+        }
+        heatStale = false;
+        if (ch == null) {
+            java.util.Arrays.fill(heat, 0f);
+            return;
+        }
+        org.posegen.skinning.Weights w = ch.weights();
+        int b = model.selectedBone();
+        int nb = w.boneCount();
+        for (int v = 0; v < n; v++) {
+            int o = 4 * v;
+            if (b >= 0) {
+                float x = w.get(v, b);
+                ramp(x, heat, o);
+                heat[o + 3] = 0.25f + 0.5f * x;
+            } else {
+                int d = w.dominantBone(v);
+                java.awt.Color c = java.awt.Color.getHSBColor((d * 0.61803f) % 1f, 0.75f, 0.95f);
+                heat[o] = c.getRed() / 255f;
+                heat[o + 1] = c.getGreen() / 255f;
+                heat[o + 2] = c.getBlue() / 255f;
+                heat[o + 3] = 0.2f + 0.45f * w.get(v, d) * (nb > 1 ? 1f : 0f);
+            }
+        }
+    }
+
+    /** Blue, teal, yellow, red for 0, 1/3, 2/3, 1. */
+    private static void ramp(float x, float[] out, int o) {
+        float[][] stops = {{0.23f, 0.30f, 0.75f}, {0.30f, 0.75f, 0.65f}, {0.96f, 0.78f, 0.20f}, {0.85f, 0.16f, 0.10f}};
+        float t = Math.max(0f, Math.min(1f, x)) * 3f;
+        int i = Math.min(2, (int) t);
+        float f = t - i;
+        for (int k = 0; k < 3; k++) {
+            out[o + k] = stops[i][k] + f * (stops[i + 1][k] - stops[i][k]);
+        }
+    }
+
+    /** Told when the camera or view settings change (for the status bar). */
+    public void addViewListener(Runnable r) {
+        viewListeners.add(r);
+    }
+
+    /** Fits the picture into the view. */
+    public void fitPicture() {
+        if (panel.getWidth() <= 0) {
+            fitPending = true;
+            return;
+        }
+        camera.setViewport(panel.getWidth(), panel.getHeight());
+        camera.fit(0, 0, model.picture().getWidth(), model.picture().getHeight(), FIT_MARGIN);
+        fitPending = false;
+        repaint();
+    }
+
+    /** Zooms about the view's centre. */
+    public void zoom(double factor) {
+        camera.zoomAt(panel.getWidth() / 2.0, panel.getHeight() / 2.0, factor);
+        repaint();
+    }
+
+    /** Shows the picture at 100 %, centred. */
+    public void actualSize() {
+        camera.setViewport(panel.getWidth(), panel.getHeight());
+        double w = model.picture().getWidth(), h = model.picture().getHeight();
+        camera.set(w / 2 - panel.getWidth() / 2.0, h / 2 - panel.getHeight() / 2.0, 1);
+        repaint();
+    }
+
+    /** Durations of the frames drawn so far (the newest last). */
+    FrameTimes frameTimes() {
+        return frameTimes;
+    }
+
+    /** The screen point (in this view) where picture point (x, y) is shown. */
+    public java.awt.Point toScreen(double x, double y) {
+        return new java.awt.Point((int) Math.round(camera.toScreenX(x)), (int) Math.round(camera.toScreenY(y)));
+    }
+
+    @Override
+    public void modelChanged(Change c) {
+        switch (c) {
+            case PICTURE -> {
+                pictureChanged = true;
+                meshChanged = true;
+                heatStale = true;
+                fitPicture();
+            }
+            case POSE, RIG, MODE -> panel.repaint();
+            case SELECTION, BINDING, WEIGHTS -> {
+                heatStale = true;
+                panel.repaint();
+            }
+            default -> {
+            }
+        }
+    }
+
+    /** Disposes the GL resources (the window is closing). */
+    void destroy() {
+        model.removeListener(this);
+        panel.destroy();
+    }
+
+    // ------------------------------------------------------------------ GL
+
+    private final class Listener implements GLEventListener {
+        @Override
+        public void init(GLAutoDrawable d) {
+            try {
+                renderer.init(d.getGL());
+                pictureChanged = true;
+                meshChanged = true;
+            } catch (RuntimeException e) {
+                glFailure(e);
+            }
+            restoreDefaultVertexArray(d);
+        }
+
+        @Override
+        public void display(GLAutoDrawable d) {
+            GL gl = d.getGL();
+            if (glFailed || !renderer.isInitialized()) {
+                gl.glClearColor(0.17f, 0.18f, 0.19f, 1f);
+                gl.glClear(GL.GL_COLOR_BUFFER_BIT);
+                return;
+            }
+            try {
+                if (pictureChanged) {
+                    renderer.setPicture(gl, model.picture());
+                    pictureChanged = false;
+                }
+                if (meshChanged) {
+                    renderer.setMesh(gl, model.mesh());
+                    meshChanged = false;
+                    uploadedOrder = null;
+                } else {
+                    renderer.updatePositions(gl, model.mesh().positions());
+                }
+                int[] order = model.triangleOrder();
+                if (order != uploadedOrder) {
+                    renderer.setTriangleOrder(gl, order);
+                    uploadedOrder = order;
+                }
+                boolean fit = model.mode() == Mode.FIT;
+                style.showBones(showBones || fit)
+                        .boneSegments(model.segments())
+                        .selectedBone(model.selectedBone())
+                        .controlPoints(model.controlPoints())
+                        .showWireframe(showWireframe)
+                        .pictureOpacity(fit ? 0.85f : 1f);
+                if (showWeights) {
+                    updateHeat(); // allocates only when the mesh changed size
+                    style.vertexColors(heat.length == 4 * model.mesh().vertexCount() ? heat : null);
+                } else {
+                    style.vertexColors(null);
+                }
+                renderer.draw(gl, (float) camera.viewX(), (float) camera.viewY(), (float) camera.viewWidth(),
+                        (float) camera.viewHeight(), style);
+            } catch (RuntimeException e) {
+                glFailure(e);
+            }
+            restoreDefaultVertexArray(d);
+        }
+
+        @Override
+        public void reshape(GLAutoDrawable d, int x, int y, int w, int h) {
+            camera.setViewport(panel.getWidth(), panel.getHeight());
+            if (fitPending) {
+                camera.fit(0, 0, model.picture().getWidth(), model.picture().getHeight(), FIT_MARGIN);
+                fitPending = false;
+            }
+            SwingUtilities.invokeLater(() -> viewListeners.forEach(Runnable::run));
+        }
+
+        @Override
+        public void dispose(GLAutoDrawable d) {
+            try {
+                renderer.dispose(d.getGL());
+            } catch (RuntimeException e) {
+                // the context is going away; nothing left to free
+            }
+        }
+
+        /**
+         * SceneRenderer leaves vertex array 0 bound; in a core profile JOGL's GLJPanel draws its
+         * final blit with the context's default vertex array, so put that back.
+         */
+        private void restoreDefaultVertexArray(GLAutoDrawable d) {
+            int vao = d.getContext().getDefaultVAO();
+            if (vao != 0 && d.getGL().isGL3()) {
+                d.getGL().getGL3().glBindVertexArray(vao);
+            }
+        }
+
+        private void glFailure(RuntimeException e) {
+            if (!glFailed) {
+                glFailed = true;
+                SwingUtilities.invokeLater(() -> reporter.failed("Draw the picture", e));
+            }
+        }
+    }
+
+    /** A GLJPanel that records how long each paint (render, read back and blit) takes. */
+    static final class GlView extends GLJPanel {
+        private final transient FrameTimes times;
+
+        GlView(GLCapabilities caps, FrameTimes times) {
+            super(caps);
+            this.times = times;
+        }
+
+        @Override
+        protected void paintComponent(Graphics g) {
+            long t0 = System.nanoTime();
+            super.paintComponent(g);
+            times.add(System.nanoTime() - t0);
+        }
+    }
+
+    // ------------------------------------------------------------------ pointer
+
+    private final class Mouse extends MouseAdapter {
+        @Override
+        public void mousePressed(MouseEvent e) {
+            panel.requestFocusInWindow();
+            if (SwingUtilities.isMiddleMouseButton(e) || (SwingUtilities.isLeftMouseButton(e) && e.isAltDown() && e.isControlDown())) {
+                panning = true;
+                lastX = e.getX();
+                lastY = e.getY();
+                panel.setCursor(cursor(CursorKind.PAN));
+                return;
+            }
+            if (SwingUtilities.isLeftMouseButton(e) && !toolPressed) {
+                toolPressed = true;
+                tool.pressed(SceneView.this, pointer(e));
+                panel.setCursor(cursor(tool.dragCursor()));
+            }
+        }
+
+        @Override
+        public void mouseDragged(MouseEvent e) {
+            if (panning) {
+                camera.panByScreen(e.getX() - lastX, e.getY() - lastY);
+                lastX = e.getX();
+                lastY = e.getY();
+                repaint();
+            } else if (toolPressed) {
+                tool.dragged(SceneView.this, pointer(e));
+            }
+        }
+
+        @Override
+        public void mouseReleased(MouseEvent e) {
+            if (panning && !SwingUtilities.isLeftMouseButton(e) || panning && !toolPressed) {
+                panning = false;
+            } else if (toolPressed && SwingUtilities.isLeftMouseButton(e)) {
+                toolPressed = false;
+                tool.released(SceneView.this, pointer(e));
+            }
+            panel.setCursor(cursor(tool.hoverCursor(SceneView.this, pointer(e))));
+        }
+
+        @Override
+        public void mouseMoved(MouseEvent e) {
+            panel.setCursor(cursor(tool.hoverCursor(SceneView.this, pointer(e))));
+        }
+
+        @Override
+        public void mouseWheelMoved(MouseWheelEvent e) {
+            double notches = e.getPreciseWheelRotation();
+            camera.zoomAt(e.getX(), e.getY(), Math.pow(WHEEL_ZOOM, -notches));
+            repaint();
+        }
+
+        private Pointer pointer(MouseEvent e) {
+            return new Pointer(e.getX(), e.getY(), e.isShiftDown(), e.isControlDown(), e.isAltDown());
+        }
+    }
+
+    static Cursor cursor(CursorKind k) {
+        return switch (k) {
+            case DEFAULT -> Cursor.getDefaultCursor();
+            case HAND -> Cursor.getPredefinedCursor(Cursor.HAND_CURSOR);
+            case PAN, MOVE -> Cursor.getPredefinedCursor(Cursor.MOVE_CURSOR);
+            case ROTATE -> Cursor.getPredefinedCursor(Cursor.CROSSHAIR_CURSOR);
+            case WAIT -> Cursor.getPredefinedCursor(Cursor.WAIT_CURSOR);
+        };
+    }
+}

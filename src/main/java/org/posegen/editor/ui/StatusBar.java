@@ -1,0 +1,127 @@
+package org.posegen.editor.ui;
+
+import java.awt.BorderLayout;
+import java.awt.Dimension;
+import java.awt.FlowLayout;
+import java.util.Locale;
+
+import javax.swing.BorderFactory;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import javax.swing.JProgressBar;
+import javax.swing.JSeparator;
+import javax.swing.SwingConstants;
+import javax.swing.Timer;
+import javax.swing.UIManager;
+
+import org.posegen.editor.Change;
+import org.posegen.editor.EditorModel;
+import org.posegen.editor.Mode;
+
+/**
+ * The status bar: the active tool's hint (or the last message), the selected bone and its angle,
+ * the binding indicator, the zoom and the frame time.
+ */
+final class StatusBar extends JPanel {
+    private final EditorModel model;
+    private final SceneView view;
+    private final JLabel hint = new JLabel(" ");
+    private final JLabel bone = new JLabel();
+    private final JLabel binding = new JLabel();
+    private final JProgressBar busy = new JProgressBar();
+    private final JLabel zoom = new JLabel();
+    private final JLabel frame = new JLabel();
+    private String message;
+    private long messageUntil;
+
+    StatusBar(EditorModel model, SceneView view) {
+        super(new BorderLayout());
+        this.model = model;
+        this.view = view;
+        setBorder(BorderFactory.createCompoundBorder(
+                BorderFactory.createMatteBorder(1, 0, 0, 0, UIManager.getColor("Separator.foreground")),
+                BorderFactory.createEmptyBorder(3, 8, 3, 8)));
+        hint.setName("status.hint");
+        bone.setName("status.bone");
+        binding.setName("status.binding");
+        frame.setName("status.frame");
+        busy.setIndeterminate(true);
+        busy.setPreferredSize(new Dimension(70, 10));
+        busy.setVisible(false);
+        add(hint, BorderLayout.CENTER);
+        JPanel right = new JPanel(new FlowLayout(FlowLayout.RIGHT, 8, 0));
+        right.setOpaque(false);
+        right.add(bone);
+        right.add(separator());
+        right.add(busy);
+        right.add(binding);
+        right.add(separator());
+        right.add(zoom);
+        right.add(separator());
+        right.add(frame);
+        add(right, BorderLayout.EAST);
+        model.addListener(c -> {
+            if (c == Change.SELECTION || c == Change.POSE || c == Change.RIG || c == Change.BINDING || c == Change.MODE) {
+                refresh();
+            }
+        });
+        view.addViewListener(this::refresh);
+        Timer t = new Timer(500, e -> refreshFrameTime());
+        t.start();
+        refresh();
+    }
+
+    /** Shows a message in place of the hint for a few seconds. */
+    void showMessage(String m) {
+        message = m;
+        messageUntil = System.currentTimeMillis() + 6000;
+        refresh();
+    }
+
+    void refresh() {
+        if (message != null && System.currentTimeMillis() > messageUntil) {
+            message = null;
+        }
+        hint.setText(message != null ? message : view.tool().hint(view));
+        int b = model.selectedBone();
+        if (b >= 0) {
+            double a = Math.toDegrees(model.displayedAngle(b));
+            bone.setText(String.format(Locale.ROOT, "%s  %.1f°%s", model.rig().bone(b).name(), a,
+                    model.mode() == Mode.FIT ? " (rest)" : ""));
+        } else {
+            bone.setText("No bone selected");
+        }
+        boolean working = model.isBinding();
+        busy.setVisible(working);
+        if (working) {
+            binding.setText("Binding…");
+        } else if (model.bindFailure() != null) {
+            binding.setText("Binding failed");
+            binding.setToolTipText(model.bindFailure());
+        } else if (model.isBound()) {
+            long ms = model.lastBindMillis();
+            binding.setText(ms > 0 ? "Bound (" + ms + " ms)" : ms == 0 ? "Bound (<1 ms)" : "Bound");
+            binding.setToolTipText(model.settings().method().id() + " skinning, " + model.mesh().triangleCount() + " triangles");
+        } else {
+            binding.setText(model.mode() == Mode.FIT ? "Fitting" : "Not bound");
+        }
+        zoom.setText(Math.round(view.camera().scale() * 100) + " %");
+        refreshFrameTime();
+    }
+
+    private void refreshFrameTime() {
+        // The first frames include creating the GL context and uploading the picture: leave them out.
+        double ms = view.frameTimes().total() > 4 ? view.frameTimes().medianMillis((int) Math.min(30, view.frameTimes().total() - 3)) : Double.NaN;
+        frame.setText(Double.isNaN(ms) ? "– ms/frame" : String.format(Locale.ROOT, "%.1f ms/frame", ms));
+        if (message != null && System.currentTimeMillis() > messageUntil) {
+            message = null;
+            hint.setText(view.tool().hint(view));
+        }
+    }
+
+    private static JSeparator separator() {
+        JSeparator s = new JSeparator(SwingConstants.VERTICAL);
+        s.setPreferredSize(new Dimension(1, 14));
+        return s;
+    }
+}

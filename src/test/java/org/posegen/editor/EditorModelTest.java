@@ -1,0 +1,421 @@
+package org.posegen.editor;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+
+import javax.imageio.ImageIO;
+
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.posegen.io.InputException;
+import org.posegen.scene.BindSettings;
+import org.posegen.scene.RiggedCharacter;
+import org.posegen.skeleton.BoneData;
+import org.posegen.skeleton.Pose;
+import org.posegen.skeleton.SkeletonData;
+import org.posegen.skeleton.SkeletonException;
+import org.posegen.skinning.SkinningMethod;
+
+class EditorModelTest {
+    private static final double EPS = 1e-4;
+
+    @TempDir
+    Path dir;
+    private final ModelThread thread = new ModelThread();
+    private EditorModel model;
+    private final List<Change> changes = new ArrayList<>();
+
+    @BeforeEach
+    void open() throws Exception {
+        model = TestDocuments.model(thread, dir, Mode.POSE);
+        model.addListener(changes::add);
+    }
+
+    @AfterEach
+    void close() {
+        model.close();
+    }
+
+    private int bone(String name) {
+        return model.rig().indexOf(name);
+    }
+
+    private double deg(double radians) {
+        return Math.toDegrees(radians);
+    }
+
+    @Test
+    void startsBoundCleanAndWithoutHistory() {
+        assertTrue(model.isBound());
+        assertFalse(model.isDirty());
+        assertFalse(model.canUndo());
+        assertEquals("Undo", model.undoName());
+        assertNull(model.controlPoints(), "no control points in pose mode");
+    }
+
+    @Test
+    void movingAJointMovesEveryBoneEndThereAsOneEdit() {
+        model.setMode(Mode.FIT);
+        int joint = model.joints().jointOf(bone("spine"), true); // spine end = neck, shoulders start
+        model.beginJointDrag(joint);
+        model.dragJointTo(205, 150);
+        model.dragJointTo(210, 130);
+        model.endGesture();
+
+        SkeletonData r = model.rig();
+        assertEquals(210, r.bone(bone("spine")).endX(), EPS);
+        assertEquals(130, r.bone(bone("spine")).endY(), EPS);
+        for (String b : new String[]{"neck", "shoulder_l", "shoulder_r"}) {
+            assertEquals(210, r.bone(bone(b)).startX(), EPS, b + " start follows");
+            assertEquals(130, r.bone(bone(b)).startY(), EPS, b + " start follows");
+        }
+        assertEquals(200, r.bone(bone("spine")).startX(), EPS, "the other end stays");
+        assertTrue(model.canUndo());
+        assertTrue(model.undoName().startsWith("Undo Move joint (start of neck"), model.undoName());
+        assertTrue(model.isDirty());
+
+        model.undo();
+        assertEquals(140, model.rig().bone(bone("neck")).startY(), EPS);
+        assertFalse(model.canUndo(), "the whole drag was one edit");
+        assertFalse(model.isDirty());
+        model.redo();
+        assertEquals(130, model.rig().bone(bone("neck")).startY(), EPS);
+    }
+
+    @Test
+    void controlPointsFollowTheDragLive() {
+        model.setMode(Mode.FIT);
+        int joint = model.joints().jointOf(bone("hand_l"), true);
+        model.beginJointDrag(joint);
+        model.dragJointTo(20, 170);
+        float[] cp = model.controlPoints();
+        assertEquals(20, cp[2 * joint], EPS);
+        assertEquals(170, cp[2 * joint + 1], EPS);
+        float[] seg = model.segments();
+        assertEquals(20, seg[4 * bone("hand_l") + 2], EPS);
+        model.cancelGesture();
+        assertEquals(35, model.segments()[4 * bone("hand_l") + 2], EPS, "cancel puts it back");
+        assertFalse(model.canUndo());
+    }
+
+    @Test
+    void aJointCannotBeDraggedOntoTheOtherEndOfItsBone() {
+        model.setMode(Mode.FIT);
+        int joint = model.joints().jointOf(bone("hand_l"), true);
+        model.beginJointDrag(joint);
+        assertFalse(model.dragJointTo(60, 155), "the hand would have zero length");
+        assertTrue(model.dragJointTo(61, 155));
+        model.endGesture();
+        assertEquals(61, model.rig().bone(bone("hand_l")).endX(), EPS);
+    }
+
+    @Test
+    void draggingABoneMovesItsWholeSubtree() {
+        model.setMode(Mode.FIT);
+        int arm = bone("upper_arm_r");
+        model.beginBoneMove(arm);
+        model.dragBoneBy(5, 10);
+        model.endGesture();
+        SkeletonData r = model.rig();
+        assertEquals(245, r.bone(arm).startX(), EPS);
+        assertEquals(155, r.bone(arm).startY(), EPS);
+        assertEquals(370, r.bone(bone("hand_r")).endX(), EPS);
+        assertEquals(167, r.bone(bone("hand_r")).endY(), EPS);
+        assertEquals(240, r.bone(bone("shoulder_r")).endX(), EPS, "the parent stays");
+        assertEquals("Undo Move bone upper_arm_r by (5, 10) px", model.undoName());
+    }
+
+    @Test
+    void fitModeShowsTheRestPoseAndPoseModeThePose() {
+        int arm = bone("upper_arm_l");
+        model.rotateBone(arm, Math.toRadians(30), false);
+        float[] posed = model.mesh().positions().clone();
+        double posedAngle = model.displayedAngle(arm);
+        model.setMode(Mode.FIT);
+        assertArrayEquals(model.mesh().restPositions(), model.mesh().positions(), "fitting shows the picture at rest");
+        assertEquals(deg(new org.posegen.skeleton.Skeleton(model.rig()).angle(arm)), deg(model.displayedAngle(arm)), EPS);
+        assertNotNull(model.controlPoints());
+        model.setMode(Mode.POSE);
+        assertArrayEquals(posed, model.mesh().positions(), 1e-3f);
+        assertEquals(posedAngle, model.displayedAngle(arm), 1e-6);
+    }
+
+    @Test
+    void aClickRotationIsOneNamedEdit() {
+        int arm = bone("upper_arm_l");
+        double before = model.displayedAngle(arm);
+        double child = model.displayedAngle(bone("lower_arm_l"));
+        model.rotateBone(arm, Math.toRadians(3), false);
+        assertEquals(3, deg(model.displayedAngle(arm) - before), 1e-3);
+        assertEquals(3, deg(model.displayedAngle(bone("lower_arm_l")) - child), 1e-3, "children follow");
+        assertEquals("Undo Rotate upper_arm_l by 3°", model.undoName());
+        model.undo();
+        assertEquals(before, model.displayedAngle(arm), 1e-9);
+    }
+
+    @Test
+    void aRotationDragIsOneEditNamedWithItsTotal() {
+        int arm = bone("upper_arm_l");
+        double before = model.displayedAngle(arm);
+        float[] rest = model.mesh().positions().clone();
+        model.beginRotation(arm);
+        for (int i = 0; i < 35; i++) {
+            model.rotateLive(Math.toRadians(1));
+        }
+        model.endGesture();
+        assertEquals(35, deg(model.displayedAngle(arm) - before), 1e-3);
+        assertEquals("Undo Rotate upper_arm_l by 35°", model.undoName());
+        assertFalse(java.util.Arrays.equals(rest, model.mesh().positions()), "the picture deforms");
+        model.undo();
+        assertFalse(model.canUndo());
+        assertArrayEquals(rest, model.mesh().positions(), 1e-3f);
+    }
+
+    @Test
+    void keyboardTurnsOfOneBoneMerge() {
+        int arm = bone("upper_arm_l");
+        for (int i = 0; i < 4; i++) {
+            model.rotateBone(arm, Math.toRadians(1), true);
+        }
+        model.rotateBone(arm, Math.toRadians(-10), true);
+        assertEquals("Undo Rotate upper_arm_l by -6°", model.undoName());
+        model.rotateBone(bone("head"), Math.toRadians(1), true);
+        model.undo();
+        model.undo();
+        assertFalse(model.canUndo());
+    }
+
+    @Test
+    void aTypedAngleIsReachedTheShortestWay() {
+        int arm = bone("lower_arm_r");
+        model.setBoneAngle(arm, Math.toRadians(35));
+        assertEquals(35, deg(model.displayedAngle(arm)), 1e-3);
+        assertEquals("Undo Set angle of lower_arm_r to 35°", model.undoName());
+        model.setBoneAngle(arm, Math.toRadians(35));
+        model.undo();
+        assertFalse(model.canUndo(), "setting the same angle again is no edit");
+    }
+
+    @Test
+    void loadingAStoredPoseMatchesTheCoreAndIsUndoable() {
+        model.rotateBone(bone("head"), 0.5, false);
+        Pose wave = new Pose("wave", Map.of("upper_arm_r", 40.0, "lower_arm_r", 95.0, "head", 84.0));
+        model.loadPose(wave);
+        RiggedCharacter reference = RiggedCharacter.bind(model.picture(), model.rig(), model.settings(),
+                Binder.meshFor(model.picture(), model.settings()), model.character().weights());
+        reference.applyPose(wave);
+        assertArrayEquals(reference.mesh().positions(), model.mesh().positions(), 1e-2f, "from the rest pose");
+        assertEquals(95, deg(model.displayedAngle(bone("lower_arm_r"))), 1e-3);
+        assertEquals("Undo Load pose wave", model.undoName());
+        model.undo();
+        assertEquals(0.5, model.rotations()[bone("head")], 1e-9);
+        model.resetPose();
+        assertTrue(PoseMath.isRest(model.rotations()));
+        assertEquals("Undo Reset to rest pose", model.undoName());
+    }
+
+    @Test
+    void aPoseNamingAnUnknownBoneIsRefusedWithoutChange() {
+        Pose bad = new Pose("bad", Map.of("tail", 10.0));
+        SkeletonException e = assertThrows(SkeletonException.class, () -> model.loadPose(bad));
+        assertTrue(e.getMessage().contains("tail"), e.getMessage());
+        assertFalse(model.canUndo());
+    }
+
+    @Test
+    void previewDoesNotChangeTheDocument() {
+        double[] r = model.rotations();
+        r[bone("head")] = 1;
+        model.previewRotations(r);
+        assertTrue(model.isPreviewing());
+        assertEquals(0, model.rotations()[bone("head")], 0);
+        assertFalse(model.isDirty());
+        model.endPreview();
+        assertEquals(0, model.rotations()[bone("head")], 0);
+    }
+
+    @Test
+    void addingABoneHangsItFromTheSelectedOne() {
+        assertThrows(IllegalStateException.class, () -> model.addBone());
+        int hand = bone("hand_l");
+        model.selectBone(hand);
+        model.addBone();
+        SkeletonData r = model.rig();
+        assertEquals(20, r.boneCount());
+        BoneData added = r.bone(19);
+        assertEquals(hand, added.parent());
+        assertEquals(35, added.startX(), EPS);
+        assertEquals(157, added.startY(), EPS);
+        assertEquals(19, model.selectedBone());
+        assertEquals(Mode.FIT, model.mode());
+        assertEquals("Undo Add bone " + added.name() + " to hand_l", model.undoName());
+        assertEquals(20, model.rotations().length);
+        model.undo();
+        assertEquals(19, model.rig().boneCount());
+    }
+
+    @Test
+    void deletingABoneReattachesItsChildren() {
+        int upper = bone("upper_arm_l");
+        model.rotateBone(upper, Math.toRadians(20), false);
+        double forearm = model.displayedAngle(bone("lower_arm_l"));
+        model.deleteBone(upper);
+        SkeletonData r = model.rig();
+        assertEquals(18, r.boneCount());
+        assertEquals(-1, r.indexOf("upper_arm_l"));
+        assertEquals(r.indexOf("shoulder_l"), r.bone(r.indexOf("lower_arm_l")).parent());
+        model.setMode(Mode.POSE);
+        assertEquals(forearm, model.displayedAngle(r.indexOf("lower_arm_l")), 1e-6, "the forearm keeps its posed direction");
+        assertEquals("Undo Delete bone upper_arm_l", model.undoName());
+        model.undo();
+        assertEquals(19, model.rig().boneCount());
+        assertThrows(SkeletonException.class, () -> model.deleteBone(bone("spine")), "a root with four children");
+    }
+
+    @Test
+    void renamingIsCheckedAndKeepsTheBinding() {
+        int hand = bone("hand_l");
+        assertThrows(SkeletonException.class, () -> model.renameBone(hand, "head"));
+        assertThrows(SkeletonException.class, () -> model.renameBone(hand, "  "));
+        model.renameBone(hand, "paw_l");
+        assertEquals("paw_l", model.rig().bone(hand).name());
+        assertTrue(model.isBound(), "same geometry, same weights, no new binding");
+        assertFalse(model.isBinding());
+        assertEquals("Undo Rename bone hand_l to paw_l", model.undoName());
+        model.undo();
+        assertEquals("hand_l", model.rig().bone(hand).name());
+    }
+
+    @Test
+    void fittingRebindsInTheBackgroundAndUndoUsesTheCache() {
+        model.setMode(Mode.FIT);
+        RiggedCharacter before = model.character();
+        model.beginJointDrag(model.joints().jointOf(bone("hand_r"), true));
+        model.dragJointTo(380, 190);
+        model.endGesture();
+        assertFalse(model.isBound());
+        assertTrue(model.isBinding());
+        assertTrue(changes.contains(Change.BINDING));
+        thread.awaitBinding(model);
+        assertTrue(model.isBound());
+        assertNotEquals(before, model.character());
+        model.undo();
+        assertTrue(model.isBound(), "weights of the rig before come from the cache");
+        assertFalse(model.isBinding());
+        assertSame(before.weights(), model.character().weights());
+    }
+
+    @Test
+    void skinningSettingsAreAnEdit() {
+        BindSettings binary = model.settings().withMethod(SkinningMethod.BINARY);
+        assertTrue(model.setSkinning(binary));
+        assertEquals("Undo Auto skinning (binary)", model.undoName());
+        thread.awaitBinding(model);
+        assertTrue(model.isBound());
+        assertEquals(SkinningMethod.BINARY, model.character().settings().method());
+        float w = model.character().weights().get(0, model.character().weights().dominantBone(0));
+        assertEquals(1f, w, 0f, "binary: one bone per vertex");
+        assertTrue(model.setSkinning(model.settings().withMethod(SkinningMethod.GAUSSIAN).withSigma(12)));
+        assertEquals("Undo Auto skinning (gaussian, sigma 12.0 px)", model.undoName());
+        thread.awaitBinding(model);
+        assertEquals(12, model.effectiveSigma(), 0);
+        assertFalse(model.setSkinning(model.settings()), "the same settings are no edit");
+        model.undo();
+        model.undo();
+        assertEquals(SkinningMethod.GAUSSIAN, model.settings().method());
+        assertTrue(Double.isNaN(model.settings().sigma()));
+        assertTrue(model.isBound());
+    }
+
+    @Test
+    void importingAPicturePlacesTheSkeletonOverItsOpaqueArea() throws Exception {
+        // The same figure at half size, moved: the rig must follow.
+        BufferedImage small = new BufferedImage(300, 300, BufferedImage.TYPE_INT_ARGB);
+        java.awt.Graphics2D g = small.createGraphics();
+        double[] box = PictureBounds.opaqueBox(model.picture());
+        g.drawImage(model.picture(), 50, 20, 50 + TestDocuments.W / 2, 20 + TestDocuments.H / 2, 0, 0,
+                TestDocuments.W, TestDocuments.H, null);
+        g.dispose();
+        Path file = dir.resolve("small.png");
+        ImageIO.write(small, "png", file.toFile());
+        BoneData head = model.rig().bone(bone("head"));
+
+        model.importPicture(file);
+        assertEquals(Mode.FIT, model.mode());
+        assertEquals(300, model.picture().getWidth());
+        assertEquals(file.toAbsolutePath(), model.picturePath());
+        assertEquals("Undo Import picture small.png", model.undoName());
+        double[] nb = PictureBounds.opaqueBox(model.picture());
+        BoneData moved = model.rig().bone(bone("head"));
+        double expectX = nb[0] + (head.endX() - box[0]) * (nb[2] - nb[0]) / (box[2] - box[0]);
+        assertEquals(expectX, moved.endX(), 0.01);
+        assertEquals(50 + head.endX() / 2, moved.endX(), 1.5, "about where the head went");
+        assertEquals(20 + head.endY() / 2, moved.endY(), 1.5);
+        thread.awaitBinding(model);
+        assertTrue(model.isBound());
+
+        model.undo();
+        assertEquals(TestDocuments.W, model.picture().getWidth());
+        assertEquals(head.endX(), model.rig().bone(bone("head")).endX(), EPS);
+        assertEquals(Mode.POSE, model.mode());
+    }
+
+    @Test
+    void badPicturesAreRefusedAndNothingChanges() throws Exception {
+        Path corrupt = dir.resolve("corrupt.png");
+        Files.write(corrupt, new byte[]{(byte) 0x89, 'P', 'N', 'G', 13, 10, 26, 10, 0, 0, 0, 13, 'I', 'H'});
+        InputException e = assertThrows(InputException.class, () -> model.importPicture(corrupt));
+        assertTrue(e.getMessage().contains("corrupt.png"), e.getMessage());
+        Path clear = dir.resolve("clear.png");
+        ImageIO.write(new BufferedImage(20, 20, BufferedImage.TYPE_INT_ARGB), "png", clear.toFile());
+        e = assertThrows(InputException.class, () -> model.importPicture(clear));
+        assertTrue(e.getMessage().contains("fully transparent"), e.getMessage());
+        assertThrows(InputException.class, () -> model.importPicture(dir.resolve("missing.png")));
+        assertFalse(model.canUndo());
+        assertEquals(TestDocuments.W, model.picture().getWidth());
+    }
+
+    @Test
+    void dirtyFollowsTheSavePointThroughUndoAndRedo() {
+        Path project = dir.resolve("p.posegen");
+        model.rotateBone(bone("head"), 0.1, false);
+        assertTrue(model.isDirty());
+        model.saveProject(project);
+        assertFalse(model.isDirty());
+        assertEquals(project.toAbsolutePath(), model.projectFile());
+        model.undo();
+        assertTrue(model.isDirty());
+        model.redo();
+        assertFalse(model.isDirty());
+        model.rotateBone(bone("head"), 0.1, true);
+        model.rotateBone(bone("head"), 0.1, true);
+        model.undo();
+        assertFalse(model.isDirty(), "keyboard turns do not merge into the saved edit");
+    }
+
+    @Test
+    void replacingTheRigCarriesRotationsByName() {
+        model.rotateBone(bone("head"), 0.3, false);
+        SkeletonData other = RigEdits.rename(model.rig(), bone("neck"), "collar");
+        model.replaceRig(other, "Load rig other.rig.json");
+        assertEquals(0.3, model.rotations()[bone("head")], 1e-9);
+        assertEquals("Undo Load rig other.rig.json", model.undoName());
+        assertEquals(Mode.FIT, model.mode());
+    }
+}

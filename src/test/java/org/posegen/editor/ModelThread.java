@@ -1,0 +1,45 @@
+package org.posegen.editor;
+
+import java.util.concurrent.Executor;
+import java.util.concurrent.LinkedBlockingQueue;
+import java.util.concurrent.TimeUnit;
+
+import static org.junit.jupiter.api.Assertions.fail;
+
+/** The model's thread in headless tests: tasks handed to it queue up until the test runs them. */
+final class ModelThread implements Executor {
+    private final LinkedBlockingQueue<Runnable> queue = new LinkedBlockingQueue<>();
+
+    @Override
+    public void execute(Runnable r) {
+        queue.add(r);
+    }
+
+    /** Runs what is queued now. */
+    void drain() {
+        Runnable r;
+        while ((r = queue.poll()) != null) {
+            r.run();
+        }
+    }
+
+    /** Runs queued tasks until the model has finished binding (at most 20 s). */
+    void awaitBinding(EditorModel m) {
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(20);
+        try {
+            while (m.isBinding()) {
+                if (System.nanoTime() > end) {
+                    fail("binding did not finish within 20 s");
+                }
+                Runnable r = queue.poll(50, TimeUnit.MILLISECONDS);
+                if (r != null) {
+                    r.run();
+                }
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            fail("interrupted");
+        }
+        drain();
+    }
+}

@@ -1,0 +1,180 @@
+package org.posegen.editor.tools;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import java.util.ArrayDeque;
+import java.util.Queue;
+
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.posegen.editor.Binder;
+import org.posegen.editor.DocumentState;
+import org.posegen.editor.EditorModel;
+import org.posegen.editor.Mode;
+import org.posegen.io.PictureIO;
+import org.posegen.picking.Camera;
+import org.posegen.picking.Picker;
+import org.posegen.picking.Ray;
+import org.posegen.scene.BindSettings;
+import org.posegen.skeleton.SkeletonData;
+import org.posegen.skinning.SkinningMethod;
+import org.posegen.testutil.TestRigs;
+
+/** The pointer tools without a window: a camera, a picker and the model, pointer positions in screen pixels. */
+class ToolsTest {
+    private final Queue<Runnable> queue = new ArrayDeque<>();
+    private EditorModel model;
+    private final Camera camera = new Camera();
+    private final Picker picker = new Picker(5, 14);
+    private final Ray ray = new Ray();
+    private final Picker.Hit hit = new Picker.Hit();
+    private ToolContext context;
+
+    @BeforeEach
+    void open() {
+        SkeletonData rig = TestRigs.biped();
+        BufferedImage pic = PictureIO.toArgb(TestRigs.pictureOf(rig, 400, 500));
+        BindSettings s = new BindSettings(SkinningMethod.GAUSSIAN, Double.NaN, 10, true);
+        model = new EditorModel(queue::add, new DocumentState(pic, null, Binder.meshFor(pic, s), rig, s,
+                new double[rig.boneCount()]), Mode.POSE);
+        model.bindNow();
+        camera.setViewport(800, 1000);
+        camera.set(0, 0, 2); // 2 screen px per picture px
+        context = new ToolContext() {
+            public EditorModel model() {
+                return model;
+            }
+
+            public Camera camera() {
+                return camera;
+            }
+
+            public Picker.Hit pick(double sx, double sy) {
+                camera.ray(sx, sy, ray);
+                return picker.pick(ray, camera.unitsPerPixel(), model.controlPoints(), model.segments(), model.selectedBone(), hit);
+            }
+
+            public Ray ray(double sx, double sy) {
+                return camera.ray(sx, sy, ray);
+            }
+
+            public double rotationStep() {
+                return Math.toRadians(3);
+            }
+
+            public void repaint() {
+            }
+        };
+    }
+
+    @AfterEach
+    void close() {
+        model.close();
+    }
+
+    private Pointer at(double pictureX, double pictureY) {
+        return Pointer.at(camera.toScreenX(pictureX), camera.toScreenY(pictureY));
+    }
+
+    @Test
+    void aClickWithARotateToolTurnsByTheStep() {
+        int arm = model.rig().indexOf("upper_arm_r");
+        double a = model.displayedAngle(arm);
+        RotateTool ccw = new RotateTool(true);
+        ccw.pressed(context, at(265, 147.5));
+        ccw.released(context, at(265, 147.5));
+        assertEquals(3, Math.toDegrees(model.displayedAngle(arm) - a), 1e-3);
+        assertEquals(arm, model.selectedBone());
+        RotateTool cw = new RotateTool(false);
+        cw.pressed(context, at(265, 147.5));
+        cw.released(context, at(265, 147.5));
+        assertEquals(0, Math.toDegrees(model.displayedAngle(arm) - a), 1e-3);
+        assertEquals("Undo Rotate upper_arm_r by -3°", model.undoName());
+    }
+
+    @Test
+    void aDragWithARotateToolFollowsThePointer() {
+        int arm = model.rig().indexOf("lower_arm_r"); // from (290,150) to (340,155)
+        RotateTool t = new RotateTool(true);
+        t.pressed(context, at(320, 153));
+        for (int i = 1; i <= 10; i++) {
+            double ang = Math.toRadians(9 * i);
+            t.dragged(context, at(290 + 40 * Math.cos(ang), 150 - 40 * Math.sin(ang)));
+        }
+        t.released(context, at(290, 110));
+        assertEquals(90, Math.toDegrees(model.displayedAngle(arm)), 0.5, "points up, at the pointer");
+        assertEquals("Undo Rotate lower_arm_r by 95.7°", model.undoName(), "from -5.7° at rest to 90°");
+    }
+
+    @Test
+    void pressingThePictureAwayFromBonesTakesItsMainBone() {
+        RotateTool t = new RotateTool(true);
+        // On the thick head stroke, beside the head bone's kite.
+        t.pressed(context, at(215, 80));
+        assertEquals(model.rig().indexOf("head"), model.selectedBone());
+        t.released(context, at(215, 80));
+    }
+
+    @Test
+    void theMoveToolDragsJointsAndBones() {
+        MoveTool m = new MoveTool();
+        m.pressed(context, at(110, 150)); // the left elbow's control point
+        assertEquals(Mode.FIT, model.mode());
+        m.dragged(context, at(115, 160));
+        m.dragged(context, at(120, 170));
+        m.released(context, at(120, 170));
+        assertEquals(120, model.rig().bone(model.rig().indexOf("upper_arm_l")).endX(), 0.1);
+        assertEquals(170, model.rig().bone(model.rig().indexOf("lower_arm_l")).startY(), 0.1);
+
+        m.pressed(context, at(200, 95)); // the head bone's middle
+        m.dragged(context, at(210, 95));
+        m.released(context, at(210, 95));
+        assertEquals(210, model.rig().bone(model.rig().indexOf("head")).endX(), 0.1, "moved with the pointer");
+        assertEquals(210, model.rig().bone(model.rig().indexOf("head")).startX(), 0.1);
+    }
+
+    @Test
+    void tinyMovesAreClicksNotDrags() {
+        MoveTool m = new MoveTool();
+        m.pressed(context, at(110, 150));
+        m.dragged(context, at(110.5, 150.5)); // one screen pixel
+        m.released(context, at(110.5, 150.5));
+        assertFalse(model.canUndo(), "no edit for a click");
+        assertEquals(model.rig().indexOf("lower_arm_l"), model.selectedBone(), "the joint's bone is selected");
+    }
+
+    @Test
+    void theCameraToolPansAndSelects() {
+        CameraTool c = new CameraTool();
+        double x0 = camera.viewX();
+        c.pressed(context, Pointer.at(100, 100));
+        c.dragged(context, Pointer.at(140, 100));
+        c.released(context, Pointer.at(140, 100));
+        assertEquals(x0 - 20, camera.viewX(), 1e-9, "40 screen px at 2x is 20 picture px");
+        c.pressed(context, at(200, 200));
+        c.released(context, at(200, 200));
+        assertEquals(model.rig().indexOf("spine"), model.selectedBone());
+    }
+
+    @Test
+    void theBrushPaintsTheSelectedBoneInOneStroke() {
+        WeightBrushTool b = new WeightBrushTool();
+        int spine = model.rig().indexOf("spine");
+        b.pressed(context, at(200, 200)); // no bone selected: this press selects the spine
+        b.released(context, at(200, 200));
+        assertEquals(spine, model.selectedBone());
+        assertFalse(model.canUndo());
+        b.pressed(context, at(170, 150));
+        b.dragged(context, at(170, 170));
+        b.dragged(context, at(170, 190));
+        b.released(context, at(170, 190));
+        assertTrue(model.hasPaintedWeights());
+        assertEquals("Undo Paint weights of spine", model.undoName());
+        model.undo();
+        assertFalse(model.canUndo(), "one stroke, one edit");
+    }
+}

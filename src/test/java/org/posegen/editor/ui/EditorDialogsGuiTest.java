@@ -1,0 +1,262 @@
+package org.posegen.editor.ui;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.Component;
+import java.awt.Point;
+import java.awt.Window;
+import java.awt.event.KeyEvent;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.stream.Stream;
+
+import javax.swing.JButton;
+import javax.swing.JDialog;
+import javax.swing.SwingUtilities;
+
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.MethodOrderer;
+import org.junit.jupiter.api.Order;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.TestInstance;
+import org.junit.jupiter.api.TestMethodOrder;
+import org.junit.jupiter.api.io.TempDir;
+import org.posegen.editor.ExportOptions;
+import org.posegen.editor.Mode;
+import org.posegen.io.InputException;
+
+/**
+ * The editor's views and real dialogs: heat map, wireframe, the weight brush, the animation export
+ * dialog, the PNG export file chooser, an error report, the unsaved-changes question, and the
+ * export progress dialog with its cancel button. Screenshots of each (see {@link GuiDriver}).
+ */
+@TestInstance(TestInstance.Lifecycle.PER_CLASS)
+@TestMethodOrder(MethodOrderer.OrderAnnotation.class)
+class EditorDialogsGuiTest {
+    @TempDir
+    static Path dir;
+    private GuiDriver gui;
+    private SwingPrompts real;
+
+    @BeforeAll
+    void start() {
+        if (GuiDriver.available()) {
+            gui = GuiDriver.open(EditorApp::defaultDocument, Mode.POSE);
+        }
+        real = gui == null ? null : GuiDriver.get(() -> new SwingPrompts(gui.window, dir));
+    }
+
+    @AfterAll
+    void stop() {
+        if (gui != null) {
+            gui.close();
+        }
+    }
+
+    @BeforeEach
+    void scripted() {
+        GuiDriver.requireDisplay();
+        GuiDriver.on(() -> gui.window.setPrompts(gui.prompts));
+        gui.prompts.failures.clear();
+    }
+
+    private int bone(String n) {
+        return GuiDriver.get(() -> gui.model().rig().indexOf(n));
+    }
+
+    @Test
+    @Order(1)
+    void heatMapShowsTheSelectedBonesWeights() {
+        int arm = bone("upper_arm_l");
+        GuiDriver.on(() -> gui.model().selectBone(arm));
+        gui.focusView();
+        gui.key(KeyEvent.VK_H);
+        gui.waitFor("the heat map is on", () -> gui.window.view().showWeights(), 3_000);
+        float[] heat = GuiDriver.get(() -> gui.window.view().heatMap().clone());
+        float[] w = GuiDriver.get(() -> {
+            float[] r = new float[gui.model().mesh().vertexCount()];
+            for (int v = 0; v < r.length; v++) {
+                r[v] = gui.model().character().weights().get(v, arm);
+            }
+            return r;
+        });
+        int strong = 0, weak = 0;
+        for (int v = 0; v < w.length; v++) {
+            assertEquals(0.25f + 0.5f * w[v], heat[4 * v + 3], 1e-5f, "alpha follows the weight");
+            if (w[v] > 0.6f) {
+                strong++;
+                assertTrue(heat[4 * v] > heat[4 * v + 2], "heavy weights are red");
+            } else if (w[v] < 0.01f) {
+                weak++;
+                assertTrue(heat[4 * v + 2] > heat[4 * v], "light weights are blue");
+            }
+        }
+        assertTrue(strong > 10 && weak > 100, strong + " strong, " + weak + " weak");
+        gui.screenshot("10-heat-map-upper_arm_l");
+    }
+
+    @Test
+    @Order(2)
+    void wireframeShowsTheMesh() {
+        gui.key(KeyEvent.VK_W);
+        gui.waitFor("the wireframe is on", () -> gui.window.view().showWireframe(), 3_000);
+        gui.key(KeyEvent.VK_H);
+        gui.waitFor("the heat map is off", () -> !gui.window.view().showWeights(), 3_000);
+        GuiDriver.on(() -> gui.window.view().zoom(2.2));
+        gui.screenshot("11-wireframe-zoomed");
+        GuiDriver.on(() -> gui.window.view().fitPicture());
+        gui.key(KeyEvent.VK_W);
+    }
+
+    @Test
+    @Order(3)
+    void theWeightBrushPaintsTheSelectedBone() {
+        int arm = bone("upper_arm_l");
+        GuiDriver.on(() -> gui.model().selectBone(arm));
+        gui.key(KeyEvent.VK_P);
+        gui.waitFor("the brush is the tool", () -> gui.window.view().tool().id().equals("paint-weights"), 3_000);
+        gui.key(KeyEvent.VK_H);
+        float[] seg = GuiDriver.get(() -> gui.model().segments().clone());
+        int spine = bone("spine");
+        // Paint from the shoulder down the torso side: the arm takes those vertices over.
+        Point a = gui.screenOf(seg[4 * arm], seg[4 * arm + 1] + 20);
+        Point b = gui.screenOf(seg[4 * arm] + 20, (seg[4 * spine + 1] + seg[4 * spine + 3]) / 2);
+        gui.drag(a, b, 15);
+        assertTrue(GuiDriver.get(() -> gui.model().hasPaintedWeights()), "painted");
+        assertEquals("Undo Paint weights of upper_arm_l", GuiDriver.get(() -> gui.model().undoName()));
+        gui.screenshot("12-weights-painted");
+        gui.key(KeyEvent.VK_H);
+        gui.key(KeyEvent.VK_Q);
+    }
+
+    /** Runs an action later (it opens a modal dialog) and returns the dialog once it shows. */
+    private JDialog openDialog(String actionId, String title) {
+        SwingUtilities.invokeLater(() -> gui.window.action(actionId).perform());
+        return waitForDialog(title);
+    }
+
+    private JDialog waitForDialog(String title) {
+        JDialog[] found = new JDialog[1];
+        gui.waitFor("a dialog '" + title + "' shows", () -> {
+            for (Window w : Window.getWindows()) {
+                if (w instanceof JDialog d && d.isShowing() && title.equals(d.getTitle())) {
+                    found[0] = d;
+                    return true;
+                }
+            }
+            return false;
+        }, 10_000);
+        GuiDriver.sleep(300); // let it paint
+        return found[0];
+    }
+
+    private void waitClosed(JDialog d) {
+        gui.waitFor("the dialog closes", () -> !d.isShowing(), 5_000);
+        gui.idle();
+    }
+
+    @Test
+    @Order(4)
+    void exportAnimationIsOneDialog() {
+        GuiDriver.on(() -> gui.window.setPrompts(real));
+        JDialog d = openDialog("file.exportAnimation", "Export animation");
+        gui.screenshot("13-export-animation-dialog");
+        gui.key(KeyEvent.VK_ESCAPE);
+        waitClosed(d);
+        assertTrue(gui.prompts.failures.isEmpty());
+    }
+
+    @Test
+    @Order(5)
+    void exportPngAsksForAFileWithOptions() {
+        GuiDriver.on(() -> gui.window.setPrompts(real));
+        JDialog d = openDialog("file.exportPng", "Export PNG");
+        assertNotNull(GuiDriver.get(() -> findText(d, "Draw bones")), "the options accessory");
+        gui.screenshot("14-export-png-dialog");
+        gui.key(KeyEvent.VK_ESCAPE);
+        waitClosed(d);
+    }
+
+    @Test
+    @Order(6)
+    void failuresAreReportedInADialogNamingTheFile() {
+        SwingUtilities.invokeLater(() -> real.failed("Import Picture", new InputException(dir.resolve("hero.png"),
+                "corrupt or truncated picture (Error reading PNG metadata)")));
+        JDialog d = waitForDialog("Import Picture failed");
+        gui.screenshot("15-error-dialog");
+        gui.key(KeyEvent.VK_ENTER);
+        waitClosed(d);
+    }
+
+    @Test
+    @Order(7)
+    void quittingWithChangesAsks() {
+        GuiDriver.on(() -> gui.window.setPrompts(real));
+        assertTrue(GuiDriver.get(() -> gui.model().isDirty()));
+        JDialog d = openDialog("file.quit", "Unsaved changes");
+        gui.screenshot("16-unsaved-changes");
+        gui.key(KeyEvent.VK_ESCAPE);
+        waitClosed(d);
+        assertTrue(GuiDriver.get(() -> gui.window.isDisplayable()), "Escape cancels");
+    }
+
+    @Test
+    @Order(8)
+    void theProgressDialogCancelsAnExport() throws Exception {
+        Path frames = dir.resolve("many");
+        gui.prompts.answer(new Prompts.AnimationRequest(frames, "f", 400, Commands.CURRENT_POSE, "jump",
+                new ExportOptions(1, true, true)));
+        JDialog d = openDialog("file.exportAnimation", "Exporting animation");
+        gui.waitFor("a few frames are written", () -> count(frames) >= 3, 20_000);
+        gui.screenshot("17-export-progress");
+        JButton cancel = (JButton) GuiDriver.get(() -> EditorWindow.findByName(d.getContentPane(), "export.cancel"));
+        gui.click(cancel);
+        gui.waitFor("the click reaches Cancel", () -> !cancel.isEnabled(), 5_000);
+        gui.waitFor("the export stops", () -> !d.isShowing(), 20_000);
+        gui.idle();
+        long n = count(frames);
+        assertTrue(n >= 3 && n < 400, n + " frames written before cancelling");
+        assertTrue(gui.prompts.failures.isEmpty(), gui.prompts.failures.toString());
+    }
+
+    @Test
+    @Order(9)
+    void quickStartExplainsTheWorkflow() {
+        GuiDriver.on(() -> gui.window.setPrompts(real));
+        JDialog d = openDialog("help.quickStart", "Quick start");
+        gui.screenshot("18-quick-start");
+        gui.key(KeyEvent.VK_ENTER);
+        waitClosed(d);
+    }
+
+    private static long count(Path folder) {
+        if (!Files.isDirectory(folder)) {
+            return 0;
+        }
+        try (Stream<Path> s = Files.list(folder)) {
+            return s.filter(p -> p.toString().endsWith(".png")).count();
+        } catch (java.io.IOException e) {
+            return 0;
+        }
+    }
+
+    private static Component findText(Component root, String text) {
+        if (root instanceof javax.swing.AbstractButton b && text.equals(b.getText())) {
+            return root;
+        }
+        if (root instanceof java.awt.Container c) {
+            for (Component ch : c.getComponents()) {
+                Component f = findText(ch, text);
+                if (f != null) {
+                    return f;
+                }
+            }
+        }
+        return null;
+    }
+}

@@ -1,0 +1,80 @@
+package org.posegen.editor.ui;
+
+import java.nio.file.Path;
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Deque;
+import java.util.List;
+
+import org.posegen.editor.ExportOptions;
+
+/** Prompts answered by the test: each question takes the next queued answer; failures are recorded. */
+final class ScriptedPrompts implements Prompts {
+    final Deque<Object> answers = new ArrayDeque<>();
+    final List<String> failures = new ArrayList<>();
+    final List<String> messages = new ArrayList<>();
+
+    ScriptedPrompts answer(Object a) {
+        answers.add(a);
+        return this;
+    }
+
+    private Object next(String question) {
+        if (answers.isEmpty()) {
+            throw new AssertionError("the editor asked '" + question + "' but the test queued no answer");
+        }
+        Object a = answers.poll();
+        return a == NONE ? null : a;
+    }
+
+    /** Queue this to answer a question with null (the user cancelled). */
+    static final Object NONE = new Object();
+
+    @Override
+    public void failed(String what, Throwable error) {
+        failures.add(what + ": " + SwingPrompts.message(error));
+        if (!(error instanceof org.posegen.io.InputException)) {
+            error.printStackTrace(); // unexpected: show where
+        }
+    }
+
+    @Override
+    public Path openFile(String title, FileKind kind) {
+        return (Path) next(title);
+    }
+
+    @Override
+    public Path saveFile(String title, FileKind kind, Path suggestion) {
+        return (Path) next(title);
+    }
+
+    @Override
+    public PngRequest exportPng(Path suggestion, ExportOptions defaults, int w, int h) {
+        return (PngRequest) next("export PNG");
+    }
+
+    @Override
+    public AnimationRequest exportAnimation(AnimationRequest defaults, List<String> poseChoices) {
+        return (AnimationRequest) next("export animation " + poseChoices);
+    }
+
+    @Override
+    public SaveChoice unsavedChanges(String documentName, String action) {
+        return (SaveChoice) next("unsaved changes before " + action);
+    }
+
+    @Override
+    public boolean confirm(String title, String question) {
+        return (Boolean) next(question);
+    }
+
+    @Override
+    public String askText(String title, String question, String initial) {
+        return (String) next(question);
+    }
+
+    @Override
+    public void inform(String title, String message) {
+        messages.add(title + ": " + message);
+    }
+}
