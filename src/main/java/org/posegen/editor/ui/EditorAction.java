@@ -82,7 +82,8 @@ public final class EditorAction extends AbstractAction {
      */
     private boolean typingInTextField(ActionEvent e) {
         KeyStroke ks = (KeyStroke) getValue(ACCELERATOR_KEY);
-        if (ks == null || (ks.getModifiers() & ~(KeyEvent.SHIFT_DOWN_MASK | KeyEvent.SHIFT_MASK)) != 0) {
+        int shift = KeyEvent.SHIFT_DOWN_MASK | 1; // 1: the old-style shift mask key strokes also carry
+        if (ks == null || (ks.getModifiers() & ~shift) != 0) {
             return false;
         }
         int code = ks.getKeyCode();
