@@ -224,7 +224,9 @@ class EditorWorkflowGuiTest {
     @Order(6)
     void aStoredPoseButtonAnimatesIntoThePose() {
         gui.click(named("pose.wave"));
-        gui.waitFor("the tween ends", () -> !gui.window.commands().animator().isRunning(), 5_000);
+        // the click may not have started the tween yet: wait for the pose edit and for the tween to end
+        gui.waitFor("the tween ends", () -> "Undo Load pose wave".equals(model().undoName())
+                && !gui.window.commands().animator().isRunning(), 5_000);
         gui.idle();
         assertEquals(40, angleDeg("upper_arm_r"), 0.01);
         assertEquals(95, angleDeg("lower_arm_r"), 0.01);
@@ -289,7 +291,9 @@ class EditorWorkflowGuiTest {
     @Order(9)
     void exportPngWritesThePosedCharacterOnTransparency() throws Exception {
         gui.click(named("pose.wave"));
-        gui.waitFor("the tween ends", () -> !gui.window.commands().animator().isRunning(), 5_000);
+        // the click may not have started the tween yet: wait for the pose edit and for the tween to end
+        gui.waitFor("the tween ends", () -> "Undo Load pose wave".equals(model().undoName())
+                && !gui.window.commands().animator().isRunning(), 5_000);
         Path png = dir.resolve("posed.png");
         gui.prompts.answer(new Prompts.PngRequest(png, new ExportOptions(1, false, false)));
         gui.perform("file.exportPng");
