@@ -973,15 +973,20 @@ public final class EditorModel implements AutoCloseable {
         rig = s.rig();
         rotations = s.rotations().clone();
         selected = s.selected() < rig.boneCount() ? s.selected() : -1;
-        if (m != null && m != mode) {
+        boolean modeChanged = m != null && m != mode;
+        if (modeChanged) {
             mode = m;
-            fire(Change.MODE);
         }
         rigChanged();
+        writeDisplay(); // the listeners read the drawn arrays: they must fit the new rig before any is told
         updateBinding(mode == Mode.FIT ? FIT_BIND_DELAY_MILLIS : 0);
+        writeDisplay(); // again: the binding in use may have changed
+        if (modeChanged) {
+            fire(Change.MODE);
+        }
         fire(Change.RIG);
         fire(Change.SELECTION);
-        refreshDisplay();
+        fire(Change.POSE);
     }
 
     /** @param select the bone to select, or -2 to keep the selection */
@@ -1098,8 +1103,14 @@ public final class EditorModel implements AutoCloseable {
         key = Binder.Key.of(mesh, alphaMask, rig, settings);
     }
 
-    /** Rewrites the drawn arrays and mesh positions for the current state; does not allocate. */
+    /** Rewrites the drawn arrays and mesh positions for the current state and tells the listeners. */
     private void refreshDisplay() {
+        writeDisplay();
+        fire(Change.POSE);
+    }
+
+    /** Rewrites the drawn arrays and mesh positions for the current state; does not allocate. */
+    private void writeDisplay() {
         if (gesture == Gesture.JOINT || gesture == Gesture.BONE) {
             for (int i = 0; i < segments.length; i++) {
                 segments[i] = (float) dragWork[i];
@@ -1132,7 +1143,6 @@ public final class EditorModel implements AutoCloseable {
                 mesh.resetToRest();
             }
         }
-        fire(Change.POSE);
     }
 
     private void checkBone(int bone) {

@@ -270,6 +270,30 @@ class EditorModelTest {
         assertEquals(19, model.rig().boneCount());
     }
 
+    /** A listener (the status bar) reads the selected bone's drawn angle on every change, also the mode change. */
+    @Test
+    void listenersSeeAConsistentModelWhileBonesAreAddedAndDeletedInPoseMode() {
+        List<String> seen = new ArrayList<>();
+        model.addListener(c -> {
+            int b = model.selectedBone();
+            assertEquals(model.rig().boneCount(), model.rotations().length, "rotations during " + c);
+            if (b >= 0) {
+                seen.add(c + " " + model.rig().bone(b).name() + " " + deg(model.displayedAngle(b)));
+            }
+        });
+        model.rotateBone(bone("head"), Math.toRadians(30), false);
+        model.selectBone(bone("head"));
+        model.addBone(); // pose mode -> fit mode, 19 -> 20 bones
+        assertEquals(20, model.rig().boneCount());
+        model.setMode(Mode.POSE);
+        model.undo();
+        model.redo();
+        model.deleteBone(model.selectedBone());
+        model.undo();
+        assertEquals(20, model.rig().boneCount());
+        assertFalse(seen.isEmpty());
+    }
+
     @Test
     void deletingABoneReattachesItsChildren() {
         int upper = bone("upper_arm_l");

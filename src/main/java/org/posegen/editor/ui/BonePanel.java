@@ -14,12 +14,9 @@ import javax.swing.DefaultListModel;
 import javax.swing.JButton;
 import javax.swing.JComponent;
 import javax.swing.JLabel;
-import javax.swing.JList;
 import javax.swing.JPanel;
-import javax.swing.JScrollPane;
 import javax.swing.JSpinner;
 import javax.swing.JTextField;
-import javax.swing.ListSelectionModel;
 import javax.swing.SpinnerNumberModel;
 import javax.swing.UIManager;
 
@@ -37,7 +34,7 @@ final class BonePanel extends JPanel {
     private final EditorModel model;
     private final Commands commands;
     private final DefaultListModel<String> names = new DefaultListModel<>();
-    private final JList<String> list = new JList<>(names);
+    private final BoneList list = new BoneList(names);
     private final JTextField name = new JTextField(12);
     private final JLabel parent = new JLabel();
     private final JLabel length = new JLabel();
@@ -62,7 +59,6 @@ final class BonePanel extends JPanel {
         JLabel title = new JLabel("Bones");
         title.putClientProperty("FlatLaf.styleClass", "h4");
         list.setName("bones.list");
-        list.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
         list.setVisibleRowCount(12);
         list.addListSelectionListener(e -> {
             if (!updating && !e.getValueIsAdjusting()) {
@@ -71,7 +67,7 @@ final class BonePanel extends JPanel {
         });
         JPanel top = new JPanel(new BorderLayout(0, 4));
         top.add(title, BorderLayout.NORTH);
-        top.add(new JScrollPane(list), BorderLayout.CENTER);
+        top.add(list.inScrollPane(), BorderLayout.CENTER);
         add(top, BorderLayout.CENTER);
 
         details = new JPanel(new GridBagLayout());

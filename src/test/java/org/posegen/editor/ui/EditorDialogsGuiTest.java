@@ -234,6 +234,37 @@ class EditorDialogsGuiTest {
         waitClosed(d);
     }
 
+    /** Right after a bone is clicked in the list, the list has the focus; the editor's keys must still work. */
+    @Test
+    @Order(10)
+    void theBoneListLeavesTheKeysToTheEditor() {
+        GuiDriver.on(() -> gui.model().setMode(Mode.POSE));
+        javax.swing.JList<?> list = (javax.swing.JList<?>) GuiDriver.get(() -> EditorWindow.findByName(gui.window, "bones.list"));
+        assertNotNull(list);
+        int head = bone("head");
+        java.awt.Rectangle cell = GuiDriver.get(() -> list.getCellBounds(head, head));
+        Point p = GuiDriver.get(() -> {
+            Point o = list.getLocationOnScreen();
+            return new Point(o.x + cell.x + cell.width / 2, o.y + cell.y + cell.height / 2);
+        });
+        gui.click(p);
+        gui.waitFor("the list has the focus", list::isFocusOwner, 5_000);
+        assertEquals(head, GuiDriver.get(() -> gui.model().selectedBone()));
+        double before = GuiDriver.get(() -> gui.model().rotations()[head]);
+        gui.key(KeyEvent.VK_LEFT);
+        gui.key(KeyEvent.VK_UP);
+        assertEquals(head, GuiDriver.get(() -> gui.model().selectedBone()), "Up turns the bone, it does not select the one above");
+        assertEquals(2, Math.toDegrees(GuiDriver.get(() -> gui.model().rotations()[head]) - before), 1e-6,
+                "Left and Up each turn the selected bone by 1 degree");
+        boolean heat = GuiDriver.get(() -> gui.window.view().showWeights());
+        gui.key(KeyEvent.VK_H);
+        gui.waitFor("H toggles the heat map", () -> gui.window.view().showWeights() != heat, 3_000);
+        assertEquals(head, GuiDriver.get(() -> gui.model().selectedBone()), "H does not jump to hand_l");
+        gui.key(KeyEvent.VK_H);
+        gui.key(KeyEvent.VK_PAGE_DOWN);
+        assertEquals(head + 1, GuiDriver.get(() -> gui.model().selectedBone()), "Page Down selects the next bone");
+    }
+
     private static long count(Path folder) {
         if (!Files.isDirectory(folder)) {
             return 0;
