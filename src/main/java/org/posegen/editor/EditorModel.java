@@ -100,6 +100,10 @@ public final class EditorModel implements AutoCloseable {
     private WeightEdit stroke;
     private int strokeBone = -1;
     private WeightBrush.Mode strokeMode;
+    /** Alpha masks by picture (identity), so a picture met again keeps its binding key (undo of an import). */
+    private final java.util.Map<BufferedImage, byte[]> masks = new java.util.WeakHashMap<>();
+    /** A message for the user about the last change, or null (see {@link #takeNotice()}). */
+    private String notice;
 
     /**
      * A model on a document, in the given mode, with an empty history. Binding is requested at
@@ -741,6 +745,43 @@ public final class EditorModel implements AutoCloseable {
 
     // ------------------------------------------------------------------ painting weights
 
+    /**
+     * The weight of {@code bone} at picture point (x, y) on the picture as shown (posed or at
+     * rest), interpolated across the triangle there; NaN where there is no picture (outside the
+     * mesh) or while unbound.
+     */
+    public double weightAt(double x, double y, int bone) {
+        checkBone(bone);
+        if (!isBound()) {
+            return Double.NaN;
+        }
+        Weights w = character.weights();
+        float[] p = mesh.positions();
+        int[] t = mesh.triangles();
+        for (int i = 0; i + 2 < t.length; i += 3) {
+            int a = t[i], b = t[i + 1], c = t[i + 2];
+            double ax = p[2 * a], ay = p[2 * a + 1];
+            double bx = p[2 * b] - ax, by = p[2 * b + 1] - ay;
+            double cx = p[2 * c] - ax, cy = p[2 * c + 1] - ay;
+            double qx = x - ax, qy = y - ay;
+            if (Math.min(Math.min(ax, ax + bx), ax + cx) > x || Math.max(Math.max(ax, ax + bx), ax + cx) < x
+                    || Math.min(Math.min(ay, ay + by), ay + cy) > y || Math.max(Math.max(ay, ay + by), ay + cy) < y) {
+                continue; // cheap bounding box test first
+            }
+            double det = bx * cy - by * cx;
+            if (det == 0) {
+                continue;
+            }
+            double u = (qx * cy - qy * cx) / det;
+            double v = (bx * qy - by * qx) / det;
+            double eps = 1e-9;
+            if (u >= -eps && v >= -eps && u + v <= 1 + eps) {
+                return (1 - u - v) * w.get(a, bone) + u * w.get(b, bone) + v * w.get(c, bone);
+            }
+        }
+        return Double.NaN;
+    }
+
     /** True when the weights in use were painted with the brush. */
     public boolean hasPaintedWeights() {
         return painted.containsKey(key) && isBound();
@@ -756,7 +797,7 @@ public final class EditorModel implements AutoCloseable {
         checkBone(bone);
         requireNoGesture();
         if (!isBound()) {
-            throw new IllegalStateException("the picture is not bound yet; wait for the binding or press Auto skinning");
+            throw new IllegalStateException("the picture is not bound yet; wait until the binding is done");
         }
         endPreview();
         Weights w = painted.get(key);
@@ -945,7 +986,9 @@ public final class EditorModel implements AutoCloseable {
         cancelGesture();
         endPreview();
         if (history.canUndo()) {
+            boolean hadPaint = painted.containsKey(key);
             history.undo();
+            notePaint(hadPaint);
             fire(Change.DOCUMENT);
         }
     }
@@ -954,15 +997,40 @@ public final class EditorModel implements AutoCloseable {
         cancelGesture();
         endPreview();
         if (history.canRedo()) {
+            boolean hadPaint = painted.containsKey(key);
             history.redo();
+            notePaint(hadPaint);
             fire(Change.DOCUMENT);
         }
     }
 
     private void perform(ModelEdit e) {
+        boolean hadPaint = painted.containsKey(key);
         e.apply(true);
         history.addEdit(e);
+        notePaint(hadPaint);
         fire(Change.DOCUMENT);
+    }
+
+    /** Leaves a notice when a change put painted weights out of use, or back into use. */
+    private void notePaint(boolean hadPaint) {
+        boolean hasPaint = painted.containsKey(key);
+        if (hadPaint && !hasPaint) {
+            notice = "Painted weights replaced by a new " + settings.method().id() + " bind; Undo restores them";
+        } else if (!hadPaint && hasPaint) {
+            notice = "Painted weights restored";
+        }
+    }
+
+    /**
+     * A message for the user about the last change, then null until the next one: whether painted
+     * weights went out of use (a change of the rig, reach, skinning method or sigma binds afresh)
+     * or came back (undo). The editor shows it in the status bar after each {@link Change#DOCUMENT}.
+     */
+    public String takeNotice() {
+        String n = notice;
+        notice = null;
+        return n;
     }
 
     // ------------------------------------------------------------------ restoring (called by edits)
@@ -1074,9 +1142,7 @@ public final class EditorModel implements AutoCloseable {
     }
 
     private void install(DocumentState d) {
-        if (picture != d.picture() || alphaMask == null) {
-            alphaMask = PictureIO.alphaMask(d.picture());
-        }
+        alphaMask = masks.computeIfAbsent(d.picture(), PictureIO::alphaMask);
         picture = d.picture();
         picturePath = d.picturePath();
         mesh = d.mesh();

@@ -1,8 +1,10 @@
 package org.posegen.picking;
 
+import org.posegen.skeleton.BoneKite;
+
 /**
  * Finds what a pick ray hits: control points first (they have priority over bones), then bones.
- * Every bone is its kite ({@link BoneShape#kite}) and every control point its square, each two
+ * Every bone is its kite ({@link BoneKite#kite}) and every control point its square, each two
  * triangles tested with {@link RayTriangle}. Objects lie in layers just above the picture plane in
  * the order they are drawn (bones in index order with the selected one last, on top; control
  * points in index order above all bones), so the nearest hit, the smallest ray parameter, is the
@@ -93,7 +95,7 @@ public final class Picker {
                 continue;
             }
             int s = 4 * b;
-            if (BoneShape.kite(segments[s], segments[s + 1], segments[s + 2], segments[s + 3], minHalf, corners)) {
+            if (BoneKite.kite(segments[s], segments[s + 1], segments[s + 2], segments[s + 3], minHalf, corners)) {
                 test(ray, (slot + 1) * LAYER, Kind.BONE, b, out);
             }
             slot++;

@@ -34,6 +34,10 @@ public final class RenderStyle {
     private float controlPointSizePx = 7f;
     private float[] vertexColors;
     private int background;
+    private float brushX;
+    private float brushY;
+    private float brushRadius;
+    private int brushColor;
 
     /** A style that shows the picture only, on a transparent background. */
     public RenderStyle() {
@@ -57,6 +61,10 @@ public final class RenderStyle {
         c.controlPointSizePx = controlPointSizePx;
         c.vertexColors = vertexColors;
         c.background = background;
+        c.brushX = brushX;
+        c.brushY = brushY;
+        c.brushRadius = brushRadius;
+        c.brushColor = brushColor;
         return c;
     }
 
@@ -231,6 +239,57 @@ public final class RenderStyle {
                     + " floats, needs a multiple of 4 (r g b a per vertex)");
         }
         this.vertexColors = rgba;
+        return this;
+    }
+
+    /** Whether a brush circle is drawn (see {@link #brushCircle}); none by default. */
+    public boolean hasBrushCircle() {
+        return brushRadius > 0f;
+    }
+
+    /** Centre x of the brush circle, picture pixels. */
+    public float brushCircleX() {
+        return brushX;
+    }
+
+    /** Centre y of the brush circle, picture pixels. */
+    public float brushCircleY() {
+        return brushY;
+    }
+
+    /** Radius of the brush circle in picture pixels (so it follows zoom), or 0 for none. */
+    public float brushCircleRadius() {
+        return brushRadius;
+    }
+
+    /** Colour of the brush circle, {@code 0xAARRGGBB}. */
+    public int brushCircleColor() {
+        return brushColor;
+    }
+
+    /**
+     * A circle outline drawn over everything else (a brush's reach under the mouse): 1 px lines
+     * in {@code argb}, with a dark 1 px line just outside so it shows on light and dark pictures.
+     *
+     * @param x      centre, picture pixels
+     * @param y      centre, picture pixels
+     * @param radius radius in picture pixels, positive
+     */
+    public RenderStyle brushCircle(float x, float y, float radius, int argb) {
+        if (!(radius > 0f) || Float.isInfinite(radius) || !Float.isFinite(x) || !Float.isFinite(y)) {
+            throw new IllegalArgumentException("brush circle needs a finite centre and a positive radius, got ("
+                    + x + ", " + y + ") r " + radius);
+        }
+        brushX = x;
+        brushY = y;
+        brushRadius = radius;
+        brushColor = argb;
+        return this;
+    }
+
+    /** No brush circle. */
+    public RenderStyle noBrushCircle() {
+        brushRadius = 0f;
         return this;
     }
 

@@ -1,5 +1,7 @@
 package org.posegen.render;
 
+import org.posegen.skeleton.BoneKite;
+
 import com.jogamp.common.nio.Buffers;
 import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL3;
@@ -18,7 +20,7 @@ import java.util.Arrays;
 /**
  * The GL code shared by offscreen export ({@link OffscreenRenderer}) and the editor's
  * {@code GLJPanel}: draws the textured canvas mesh, a per-vertex colour overlay, the wireframe,
- * the bones and the control points.
+ * the bones, the control points and a brush circle.
  *
  * <p>Life cycle, as in a {@code GLEventListener}: {@link #init} once per context (compiles the
  * shaders, creates the vertex arrays, buffers and texture), then {@link #setMesh},
@@ -49,6 +51,8 @@ public final class SceneRenderer {
     private static final float MIN_BONE_HALF_WIDTH_PX = 2.5f;
     /** Outline colour of control point squares. */
     private static final int CONTROL_POINT_OUTLINE = 0xE0101010;
+    /** Line segments of a brush circle's outline. */
+    private static final int CIRCLE_SEGMENTS = 64;
 
     private boolean initialized;
     private int pictureProgram;
@@ -388,7 +392,7 @@ public final class SceneRenderer {
     /**
      * Clears the current viewport's framebuffer to the style's background and draws, in this
      * order: the picture, the vertex colour overlay, the wireframe, the bones (the selected one
-     * last), the control points. The rectangle {@code view} of the picture (in picture pixels)
+     * last), the control points, the brush circle. The rectangle {@code view} of the picture (in picture pixels)
      * fills the current viewport, its top-left corner at the viewport's top-left; sizes in output
      * pixels (bone minimum width, control point squares) are measured against the viewport.
      *
@@ -464,20 +468,22 @@ public final class SceneRenderer {
         gl3.glUseProgram(0);
     }
 
-    /** Bones (fill, then outline) and control points (fill, then outline) from one vertex buffer. */
+    /** Bones (fill, then outline), control points (fill, then outline) and the brush circle from one vertex buffer. */
     private void drawOverlays(GL3 gl3, RenderStyle style, float unitsPerPixel) {
         float[] segments = style.boneSegments();
         int bones = style.showBones() && segments != null ? segments.length / 4 : 0;
         float[] points = style.controlPoints();
         int pointCount = points != null ? points.length / 2 : 0;
-        if (bones == 0 && pointCount == 0) {
+        int circles = style.hasBrushCircle() ? 2 : 0; // a dark loop just outside, then the coloured one
+        if (bones == 0 && pointCount == 0 && circles == 0) {
             return;
         }
         int boneFillStart = 0;
         int boneLineStart = boneFillStart + 6 * bones;
         int pointFillStart = boneLineStart + 8 * bones;
         int pointLineStart = pointFillStart + 6 * pointCount;
-        int total = pointLineStart + 8 * pointCount;
+        int circleStart = pointLineStart + 8 * pointCount;
+        int total = circleStart + circles * CIRCLE_SEGMENTS;
         overlayBuffer = ensureCapacity(overlayBuffer, total * OVERLAY_STRIDE_FLOATS);
         FloatBuffer b = overlayBuffer;
         b.clear(); // the previous frame left its limit; absolute puts below must reach the whole capacity
@@ -494,7 +500,7 @@ public final class SceneRenderer {
             }
             int color = bone == selected ? style.selectedBoneColor() : style.boneColor();
             int s = 4 * bone;
-            if (!OverlayGeometry.kite(segments[s], segments[s + 1], segments[s + 2], segments[s + 3], minHalf, kite)) {
+            if (!BoneKite.kite(segments[s], segments[s + 1], segments[s + 2], segments[s + 3], minHalf, kite)) {
                 for (int k = 0; k < 8; k += 2) { // no length: degenerate, draws nothing
                     kite[k] = segments[s];
                     kite[k + 1] = segments[s + 1];
@@ -539,6 +545,17 @@ public final class SceneRenderer {
             }
         }
 
+        for (int k = 0; k < circles; k++) {
+            float r = style.brushCircleRadius() + (k == 0 ? unitsPerPixel : 0f);
+            int color = k == 0 ? CONTROL_POINT_OUTLINE : style.brushCircleColor();
+            for (int i = 0; i < CIRCLE_SEGMENTS; i++) {
+                double a = 2 * Math.PI * i / CIRCLE_SEGMENTS;
+                kite[0] = style.brushCircleX() + (float) (r * Math.cos(a));
+                kite[1] = style.brushCircleY() + (float) (r * Math.sin(a));
+                putCorner(b, circleStart + k * CIRCLE_SEGMENTS + i, 0, color, 1f);
+            }
+        }
+
         b.position(0).limit(total * OVERLAY_STRIDE_FLOATS);
         long bytes = (long) total * OVERLAY_STRIDE_FLOATS * Float.BYTES;
         gl3.glBindBuffer(GL.GL_ARRAY_BUFFER, overlayVbo);
@@ -557,6 +574,9 @@ public final class SceneRenderer {
         if (pointCount > 0) {
             gl3.glDrawArrays(GL.GL_TRIANGLES, pointFillStart, 6 * pointCount);
             gl3.glDrawArrays(GL.GL_LINES, pointLineStart, 8 * pointCount);
+        }
+        for (int k = 0; k < circles; k++) {
+            gl3.glDrawArrays(GL.GL_LINE_LOOP, circleStart + k * CIRCLE_SEGMENTS, CIRCLE_SEGMENTS);
         }
     }
 

@@ -41,6 +41,24 @@ class RenderStyleTest {
     }
 
     @Test
+    void brushCircleIsSetClearedAndCopied() {
+        RenderStyle s = new RenderStyle();
+        assertFalse(s.hasBrushCircle());
+        s.brushCircle(10, 20, 5, 0xFFFFFFFF);
+        RenderStyle c = s.copy();
+        assertTrue(c.hasBrushCircle());
+        assertEquals(10f, c.brushCircleX());
+        assertEquals(20f, c.brushCircleY());
+        assertEquals(5f, c.brushCircleRadius());
+        assertEquals(0xFFFFFFFF, c.brushCircleColor());
+        s.noBrushCircle();
+        assertFalse(s.hasBrushCircle());
+        assertTrue(c.hasBrushCircle(), "copy is independent");
+        assertThrows(IllegalArgumentException.class, () -> s.brushCircle(0, 0, 0, 0));
+        assertThrows(IllegalArgumentException.class, () -> s.brushCircle(Float.NaN, 0, 1, 0));
+    }
+
+    @Test
     void rejectsMalformedArraysAndRanges() {
         RenderStyle s = new RenderStyle();
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> s.boneSegments(new float[6]));

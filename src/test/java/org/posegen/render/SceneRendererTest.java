@@ -163,6 +163,65 @@ class SceneRendererTest {
     }
 
     @Test
+    void brushCircleIsAnOutlineOfItsRadiusInPicturePixels() {
+        SceneRenderer scene = new SceneRenderer();
+        RenderStyle style = new RenderStyle().background(0xFF808080).brushCircle(50, 30, 20, 0xFFFFFFFF);
+        inDisplay(gl -> {
+            scene.init(gl);
+            gl.glViewport(0, 0, 100, 60);
+            scene.draw(gl, 0, 0, 100, 60, style); // 1 output pixel per picture pixel
+            int[] px = read(gl, 100, 60);
+            for (int[] p : new int[][] {{70, 30}, {30, 30}, {50, 10}, {50, 50}, {64, 16}}) {
+                assertTrue(brightest(px, p[0], p[1]) > 230, "white line on the circle near " + p[0] + "," + p[1]);
+            }
+            StringBuilder row = new StringBuilder();
+            int dark = 255;
+            for (int x = 66; x <= 75; x++) {
+                row.append(brightness(px[30 * 100 + x])).append(' ');
+                dark = Math.min(dark, darkest(px, x, 30));
+            }
+            assertTrue(dark < 80, "a dark line just outside it: " + row);
+            assertColor(0xFF808080, px[30 * 100 + 50], 0, "the inside is not filled");
+            assertColor(0xFF808080, px[30 * 100 + 60], 0, "the inside is not filled");
+            assertColor(0xFF808080, px[5 * 100 + 5], 0, "outside");
+
+            scene.draw(gl, 25, 15, 50, 30, style); // zoomed 2x about the centre: radius 40 output px
+            px = read(gl, 100, 60);
+            assertTrue(brightest(px, 90, 30) > 230 && brightest(px, 10, 30) > 230, "the circle follows zoom");
+            assertColor(0xFF808080, px[30 * 100 + 70], 0, "not at the unzoomed radius");
+
+            scene.draw(gl, 0, 0, 100, 60, style.copy().noBrushCircle());
+            px = read(gl, 100, 60);
+            assertColor(0xFF808080, px[30 * 100 + 70], 0, "no circle once cleared");
+            GlSupport.checkError(gl, "after drawing brush circles");
+            scene.dispose(gl);
+        });
+    }
+
+    /** The largest channel mean (brightness, 0..255) in the 3 x 3 pixels around (x, y). */
+    private static int brightest(int[] px, int x, int y) {
+        int best = 0;
+        for (int dy = -1; dy <= 1; dy++) {
+            for (int dx = -1; dx <= 1; dx++) {
+                best = Math.max(best, brightness(px[(y + dy) * 100 + x + dx]));
+            }
+        }
+        return best;
+    }
+
+    private static int darkest(int[] px, int x, int y) {
+        int best = 255;
+        for (int dy = -1; dy <= 1; dy++) {
+            best = Math.min(best, brightness(px[(y + dy) * 100 + x]));
+        }
+        return best;
+    }
+
+    private static int brightness(int argb) {
+        return (((argb >> 16) & 0xFF) + ((argb >> 8) & 0xFF) + (argb & 0xFF)) / 3;
+    }
+
+    @Test
     void backgroundColourIsClearedPremultiplied() {
         SceneRenderer scene = new SceneRenderer();
         inDisplay(gl -> {

@@ -35,7 +35,8 @@ public final class MoveTool extends Tool {
 
     @Override
     public String hint(ToolContext c) {
-        return "Fitting: drag a yellow control point to move a joint, drag a bone to move it with its children";
+        return "Fitting: drag a yellow control point to move a joint, drag a bone to move it with its children;"
+                + " the picture is bound again when you let go";
     }
 
     @Override

@@ -74,7 +74,10 @@ public final class WeightBrushTool extends Tool {
     public String hint(ToolContext c) {
         EditorModel m = c.model();
         if (!m.isBound()) {
-            return "Paint weights: the picture is not bound yet; press Auto skinning";
+            if (m.bindFailure() != null) {
+                return "Paint weights: binding failed (" + m.bindFailure() + "); try another skinning method or sigma";
+            }
+            return "Paint weights: binding the picture to the skeleton… paint when it is done";
         }
         String bone = m.selectedBone() < 0 ? "the bone you press on" : m.rig().bone(m.selectedBone()).name();
         return String.format(Locale.ROOT, "Paint weights of %s: drag over the picture (Shift erases, Ctrl smooths); brush %.0f px, strength %.0f %%",

@@ -27,6 +27,7 @@ import org.posegen.editor.PictureBounds;
 import org.posegen.editor.PoseLibrary;
 import org.posegen.editor.PoseMath;
 import org.posegen.editor.ProjectFile;
+import org.posegen.editor.RecentFolders;
 import org.posegen.editor.tools.CameraTool;
 import org.posegen.editor.tools.MoveTool;
 import org.posegen.editor.tools.RotateTool;
@@ -52,6 +53,9 @@ public final class Commands {
     /** Choice names for the animation dialog's pose lists. */
     static final String CURRENT_POSE = "Current pose";
     static final String REST_POSE = "Rest pose";
+    /** What to do after a picture is opened; the binding follows every fitting drag by itself. */
+    static final String FIT_HINT = "drag the control points onto the joints; the binding follows automatically;"
+            + " then pick a pose or rotate bones";
 
     final CameraTool cameraTool = new CameraTool();
     final MoveTool moveTool = new MoveTool();
@@ -70,14 +74,28 @@ public final class Commands {
     private RotateTool lastRotateTool = rotateCcwTool;
     private OffscreenRenderer offscreen;
     private List<PoseLibrary.Entry> poses = List.of();
-    private Path lastAnimationFolder;
+    private final RecentFolders folders = RecentFolders.forUser();
 
     Commands(EditorModel model, SceneView view, Prompts prompts) {
         this.model = model;
         this.view = view;
         this.prompts = prompts;
         this.animator = new PoseAnimator(model);
+        Path pic = model.picturePath();
+        if (pic != null && !pic.toAbsolutePath().startsWith(Home.dir().toAbsolutePath())) {
+            folders.used(RecentFolders.Kind.PICTURE, pic); // the picture opened with the editor: import from there
+        }
         refreshPoseLibrary();
+    }
+
+    /** Where each kind of file dialog starts. */
+    RecentFolders folders() {
+        return folders;
+    }
+
+    /** The folder a dialog for this kind of file starts in (see {@link RecentFolders#folderFor}). */
+    Path folderFor(RecentFolders.Kind kind) {
+        return folders.folderFor(kind, model.projectFile());
     }
 
     void setWindow(Window w) {
@@ -158,7 +176,7 @@ public final class Commands {
     // ------------------------------------------------------------------ picture, project, rig
 
     void importPicture() {
-        Path f = prompts.openFile("Import picture", Prompts.FileKind.PICTURE);
+        Path f = prompts.openFile("Import picture", Prompts.FileKind.PICTURE, folderFor(RecentFolders.Kind.PICTURE));
         if (f != null) {
             importPicture(f);
         }
@@ -168,16 +186,17 @@ public final class Commands {
         animator.stop();
         view.cancelGesture();
         model.importPicture(f);
+        folders.used(RecentFolders.Kind.PICTURE, f);
         setTool(moveTool);
         status.accept("Imported " + f.getFileName() + " (" + model.picture().getWidth() + "x" + model.picture().getHeight()
-                + "): drag the control points onto the joints, then press Auto skinning");
+                + "): " + FIT_HINT);
     }
 
     void openProject() {
         if (!confirmDiscard("opening another project")) {
             return;
         }
-        Path f = prompts.openFile("Open project", Prompts.FileKind.PROJECT);
+        Path f = prompts.openFile("Open project", Prompts.FileKind.PROJECT, folderFor(RecentFolders.Kind.PROJECT));
         if (f != null) {
             openProjectFile(f);
         }
@@ -188,6 +207,7 @@ public final class Commands {
         animator.stop();
         view.cancelGesture();
         model.openProject(f);
+        folders.used(RecentFolders.Kind.PROJECT, f);
         setTool(lastRotateTool);
         view.fitPicture();
         status.accept("Opened " + f.getFileName());
@@ -204,15 +224,15 @@ public final class Commands {
     }
 
     boolean saveProjectAs() {
-        Path suggestion = model.projectFile();
-        if (suggestion == null) {
-            suggestion = outputFolder().resolve(baseName() + "." + ProjectFile.EXTENSION);
-        }
+        String name = model.projectFile() != null ? model.projectFile().getFileName().toString()
+                : baseName() + "." + ProjectFile.EXTENSION;
+        Path suggestion = folderFor(RecentFolders.Kind.PROJECT).resolve(name);
         Path f = prompts.saveFile("Save project as", Prompts.FileKind.PROJECT, suggestion);
         if (f == null) {
             return false;
         }
         model.saveProject(f);
+        folders.used(RecentFolders.Kind.PROJECT, f);
         status.accept("Saved " + f.getFileName());
         return true;
     }
@@ -238,11 +258,12 @@ public final class Commands {
     }
 
     void loadRig() {
-        Path f = prompts.openFile("Load rig", Prompts.FileKind.RIG);
+        Path f = prompts.openFile("Load rig", Prompts.FileKind.RIG, folderFor(RecentFolders.Kind.RIG));
         if (f == null) {
             return;
         }
         SkeletonData rig = RigIO.read(f);
+        folders.used(RecentFolders.Kind.RIG, f);
         animator.stop();
         model.replaceRig(rig, "Load rig " + f.getFileName());
         setTool(moveTool);
@@ -250,10 +271,11 @@ public final class Commands {
     }
 
     void saveRig() {
-        Path suggestion = outputFolder().resolve(baseName() + ".rig.json");
+        Path suggestion = folderFor(RecentFolders.Kind.RIG).resolve(baseName() + ".rig.json");
         Path f = prompts.saveFile("Save rig", Prompts.FileKind.RIG, suggestion);
         if (f != null) {
             RigIO.write(f, model.rig());
+            folders.used(RecentFolders.Kind.RIG, f);
             status.accept("Saved rig to " + f.getFileName());
         }
     }
@@ -394,8 +416,13 @@ public final class Commands {
         animator.stop();
         BindSettings s = model.settings().withMethod(method).withSigma(sigma);
         model.setSkinning(s);
-        setTool(lastRotateTool);
-        status.accept("Auto skinning (" + s.method().id() + "): now click a pose button, or drag a bone to pose it");
+        if (view.tool() == moveTool) {
+            setTool(lastRotateTool); // fitting is done: pose
+        } else {
+            model.setMode(Mode.POSE); // keep the tool in use (the brush, the camera, a rotate tool)
+        }
+        status.accept("Auto skinning (" + s.method().id() + "): "
+                + (view.tool() == brushTool ? "paint on, or click a pose button" : "now click a pose button, or drag a bone to pose it"));
     }
 
     void setReach(int bone, double reach) {
@@ -426,22 +453,6 @@ public final class Commands {
         return offscreen;
     }
 
-    /**
-     * Where exports go by default: next to the project, else next to the picture, unless that is
-     * Posegen's own installation (the default character), then the user's home folder.
-     */
-    Path outputFolder() {
-        if (model.projectFile() != null) {
-            return model.projectFile().toAbsolutePath().getParent();
-        }
-        Path home = Path.of(System.getProperty("user.home"));
-        if (model.picturePath() == null) {
-            return home;
-        }
-        Path dir = model.picturePath().toAbsolutePath().getParent();
-        return dir.startsWith(Home.dir().toAbsolutePath()) ? home : dir;
-    }
-
     /** The name exports are derived from: the project's, else the picture's. */
     private String baseName() {
         Path base = model.projectFile() != null ? model.projectFile() : model.picturePath();
@@ -449,7 +460,7 @@ public final class Commands {
     }
 
     void exportPng() {
-        Path suggestion = outputFolder().resolve(baseName() + "_posed.png");
+        Path suggestion = folderFor(RecentFolders.Kind.EXPORT).resolve(baseName() + "_posed.png");
         ExportOptions defaults = new ExportOptions(1, false, false);
         Prompts.PngRequest r = prompts.exportPng(suggestion, defaults, model.picture().getWidth(), model.picture().getHeight());
         if (r == null) {
@@ -462,6 +473,7 @@ public final class Commands {
         animator.stop();
         BufferedImage img = Exports.renderCurrent(model, offscreen(), o);
         org.posegen.io.AtomicFiles.writePng(file, img);
+        folders.used(RecentFolders.Kind.EXPORT, file);
         status.accept("Exported " + file.getFileName() + " (" + img.getWidth() + "x" + img.getHeight() + ")");
     }
 
@@ -478,9 +490,10 @@ public final class Commands {
 
     void exportAnimation() {
         animator.stop();
-        Path folder = lastAnimationFolder;
+        // The folder of the last PNG or animation export, else a new frames folder in the project's or home folder.
+        Path folder = folders.last(RecentFolders.Kind.EXPORT);
         if (folder == null) {
-            folder = outputFolder().resolve(baseName() + "_frames");
+            folder = folderFor(RecentFolders.Kind.EXPORT).resolve(baseName() + "_frames");
         }
         String target = poses.isEmpty() ? REST_POSE : poses.get(poses.size() > 4 ? 4 : 0).label();
         Prompts.AnimationRequest d = new Prompts.AnimationRequest(folder, "frame", 24, CURRENT_POSE, target,
@@ -489,7 +502,7 @@ public final class Commands {
         if (r == null) {
             return;
         }
-        lastAnimationFolder = r.folder();
+        folders.usedFolder(RecentFolders.Kind.EXPORT, r.folder());
         Exports.Animation job = new Exports.Animation(model, rotationsOf(r.startPose()), rotationsOf(r.targetPose()),
                 r.frames(), r.folder(), r.prefix(), r.options());
         if (job.wouldOverwrite() && !prompts.confirm("Export animation",
@@ -591,7 +604,8 @@ public final class Commands {
                 "   The biped skeleton is placed over the character.",
                 "2. Fit it: with Move bone positions (M), drag the yellow control points onto the",
                 "   joints; drag a bone's middle to move it with its children.",
-                "3. Press Auto skinning (Ctrl+B): the picture is bound to the bones.",
+                "3. The picture is bound to the bones by itself after every drag (\"Binding…\");",
+                "   Auto skinning (Ctrl+B) binds again with another method, sigma or blending.",
                 "4. Pose: click a pose button (wave, walk, ...), or with the rotate tools (Q, E)",
                 "   click a bone to turn it 3°, drag it to turn it freely; arrow keys turn the",
                 "   selected bone 1° (Shift: 10°). Type an angle in the panel on the right.",

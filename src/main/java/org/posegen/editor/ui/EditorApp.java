@@ -125,7 +125,7 @@ public final class EditorApp {
         }
         EditorWindow w = new EditorWindow(model);
         if (model.mode() == Mode.FIT) {
-            w.showStatus("The biped is placed over the picture: drag the yellow control points onto its joints, then press Auto skinning");
+            w.showStatus("The biped is placed over the picture: " + Commands.FIT_HINT);
         }
         return w;
     }

@@ -81,7 +81,7 @@ public final class EditorWindow extends JFrame {
     public EditorWindow(EditorModel model) {
         super("Posegen");
         this.model = model;
-        this.prompts = new DelegatingPrompts(new SwingPrompts(this, startFolder(model)));
+        this.prompts = new DelegatingPrompts(new SwingPrompts(this, Path.of(System.getProperty("user.home"))));
         this.view = new SceneView(model, null, prompts);
         this.commands = new Commands(model, view, prompts);
         commands.setWindow(this);
@@ -90,7 +90,10 @@ public final class EditorWindow extends JFrame {
         commands.setStatus(status::showMessage);
         createActions();
         this.bonePanel = new BonePanel(model, commands, actions.get("skeleton.add"), actions.get("skeleton.delete"));
-        bonePanel.addSection("Weight brush", BonePanel.brushSection(commands.brushTool.settings(), () -> status.refresh()));
+        bonePanel.addSection("Weight brush", BonePanel.brushSection(commands.brushTool.settings(), () -> {
+            status.refresh();
+            view.repaint(); // the brush outline takes the new radius
+        }));
 
         setJMenuBar(menuBar());
         JPanel center = new JPanel(new BorderLayout());
@@ -150,16 +153,6 @@ public final class EditorWindow extends JFrame {
         setLocationByPlatform(true);
     }
 
-    /** Where file dialogs start: the picture's folder, or the home folder for Posegen's own assets. */
-    private static Path startFolder(EditorModel m) {
-        Path home = Path.of(System.getProperty("user.home"));
-        if (m.picturePath() == null) {
-            return home;
-        }
-        Path dir = m.picturePath().toAbsolutePath().getParent();
-        return dir.startsWith(org.posegen.io.Home.dir().toAbsolutePath()) ? home : dir;
-    }
-
     // ------------------------------------------------------------------ accessors (also for tests)
 
     public EditorModel model() {
@@ -205,6 +198,10 @@ public final class EditorWindow extends JFrame {
 
     BonePanel bonePanel() {
         return bonePanel;
+    }
+
+    StatusBar statusBar() {
+        return status;
     }
 
     // ------------------------------------------------------------------ actions
@@ -762,6 +759,11 @@ public final class EditorWindow extends JFrame {
         @Override
         public Path openFile(String title, FileKind kind) {
             return delegate.openFile(title, kind);
+        }
+
+        @Override
+        public Path openFile(String title, FileKind kind, Path folder) {
+            return delegate.openFile(title, kind, folder);
         }
 
         @Override

@@ -15,6 +15,11 @@ public interface Prompts extends Reporter {
     /** A file to read, or null if the user cancelled. */
     Path openFile(String title, FileKind kind);
 
+    /** A file to read, the dialog starting in {@code folder} (null: where it last was), or null if cancelled. */
+    default Path openFile(String title, FileKind kind, Path folder) {
+        return openFile(title, kind);
+    }
+
     /** A file to write (overwriting confirmed), or null if the user cancelled. */
     Path saveFile(String title, FileKind kind, Path suggestion);
 

@@ -42,6 +42,8 @@ public final class SceneView implements ToolContext, ModelListener {
     static final double FIT_MARGIN = 28;
     /** Zoom factor per wheel notch. */
     static final double WHEEL_ZOOM = 1.15;
+    /** Colour of the weight brush's outline under the mouse. */
+    static final int BRUSH_CIRCLE_COLOR = 0xE6FFFFFF;
 
     private final EditorModel model;
     private final GlView panel;
@@ -71,6 +73,9 @@ public final class SceneView implements ToolContext, ModelListener {
     private boolean toolPressed;
     private int lastX;
     private int lastY;
+    private boolean pointerInside;
+    private int pointerX;
+    private int pointerY;
 
     public SceneView(EditorModel model, Tool initialTool, Reporter reporter) {
         this.model = model;
@@ -286,6 +291,36 @@ public final class SceneView implements ToolContext, ModelListener {
         repaint();
     }
 
+    /** Whether the mouse is over the view. */
+    public boolean pointerInside() {
+        return pointerInside;
+    }
+
+    /** The picture x under the mouse (the last position it was seen at over the view). */
+    public double pointerPictureX() {
+        return camera.toPictureX(pointerX);
+    }
+
+    /** The picture y under the mouse. */
+    public double pointerPictureY() {
+        return camera.toPictureY(pointerY);
+    }
+
+    /** What the view draws (for tests). */
+    RenderStyle style() {
+        return style;
+    }
+
+    /** Sets the brush outline in the style: at the mouse, with the brush's radius, while the brush is the tool. */
+    private void updateBrushCircle() {
+        if (tool instanceof org.posegen.editor.tools.WeightBrushTool b && pointerInside && !panning) {
+            style.brushCircle((float) pointerPictureX(), (float) pointerPictureY(),
+                    (float) (b.settings().radiusPx() / camera.scale()), BRUSH_CIRCLE_COLOR);
+        } else {
+            style.noBrushCircle();
+        }
+    }
+
     /** Durations of the frames drawn so far (the newest last). */
     FrameTimes frameTimes() {
         return frameTimes;
@@ -368,6 +403,7 @@ public final class SceneView implements ToolContext, ModelListener {
                         .controlPoints(model.controlPoints())
                         .showWireframe(showWireframe)
                         .pictureOpacity(fit ? 0.85f : 1f);
+                updateBrushCircle();
                 if (showWeights) {
                     updateHeat(); // allocates only when the mesh changed size
                     style.vertexColors(heat.length == 4 * model.mesh().vertexCount() ? heat : null);
@@ -458,7 +494,31 @@ public final class SceneView implements ToolContext, ModelListener {
         }
 
         @Override
+        public void mouseEntered(MouseEvent e) {
+            pointerAt(e);
+        }
+
+        @Override
+        public void mouseExited(MouseEvent e) {
+            pointerInside = false;
+            if (tool instanceof org.posegen.editor.tools.WeightBrushTool) {
+                SceneView.this.repaint();
+            }
+        }
+
+        /** Follows the mouse; with the brush, the outline and the weight in the status bar follow it. */
+        private void pointerAt(MouseEvent e) {
+            pointerInside = true;
+            pointerX = e.getX();
+            pointerY = e.getY();
+            if (tool instanceof org.posegen.editor.tools.WeightBrushTool) {
+                SceneView.this.repaint();
+            }
+        }
+
+        @Override
         public void mouseDragged(MouseEvent e) {
+            pointerAt(e);
             if (panning) {
                 camera.panByScreen(e.getX() - lastX, e.getY() - lastY);
                 lastX = e.getX();
@@ -482,6 +542,7 @@ public final class SceneView implements ToolContext, ModelListener {
 
         @Override
         public void mouseMoved(MouseEvent e) {
+            pointerAt(e);
             panel.setCursor(cursor(tool.hoverCursor(SceneView.this, pointer(e))));
         }
 

@@ -11,28 +11,35 @@ import javax.swing.JPanel;
 import javax.swing.JProgressBar;
 import javax.swing.JSeparator;
 import javax.swing.SwingConstants;
+import javax.swing.SwingUtilities;
 import javax.swing.Timer;
 import javax.swing.UIManager;
 
 import org.posegen.editor.Change;
 import org.posegen.editor.EditorModel;
 import org.posegen.editor.Mode;
+import org.posegen.editor.tools.WeightBrushTool;
 
 /**
- * The status bar: the active tool's hint (or the last message), the selected bone and its angle,
- * the binding indicator, the zoom and the frame time.
+ * The status bar: the active tool's hint (or the last message, or the model's notice, see {@link
+ * EditorModel#takeNotice()}), the selected bone and its angle, with the weight brush its weight
+ * under the mouse, the binding indicator, the zoom and the frame time.
  */
 final class StatusBar extends JPanel {
     private final EditorModel model;
     private final SceneView view;
     private final JLabel hint = new JLabel(" ");
     private final JLabel bone = new JLabel();
+    private final JLabel weight = new JLabel();
+    private final JSeparator weightSeparator = separator();
     private final JLabel binding = new JLabel();
     private final JProgressBar busy = new JProgressBar();
     private final JLabel zoom = new JLabel();
     private final JLabel frame = new JLabel();
     private String message;
     private long messageUntil;
+    /** How many messages were shown, to tell whether a command showed one after a notice was queued. */
+    private int messageCount;
 
     StatusBar(EditorModel model, SceneView view) {
         super(new BorderLayout());
@@ -44,6 +51,7 @@ final class StatusBar extends JPanel {
         hint.setName("status.hint");
         bone.setName("status.bone");
         binding.setName("status.binding");
+        weight.setName("status.weight");
         frame.setName("status.frame");
         busy.setIndeterminate(true);
         busy.setPreferredSize(new Dimension(70, 10));
@@ -52,6 +60,8 @@ final class StatusBar extends JPanel {
         JPanel right = new JPanel(new FlowLayout(FlowLayout.RIGHT, 8, 0));
         right.setOpaque(false);
         right.add(bone);
+        right.add(weightSeparator);
+        right.add(weight);
         right.add(separator());
         right.add(busy);
         right.add(binding);
@@ -64,6 +74,17 @@ final class StatusBar extends JPanel {
             if (c == Change.SELECTION || c == Change.POSE || c == Change.RIG || c == Change.BINDING || c == Change.MODE) {
                 refresh();
             }
+            if (c == Change.DOCUMENT) {
+                String n = model.takeNotice();
+                if (n != null) {
+                    // After the command that made the change has shown its own message: the notice comes first.
+                    int seen = messageCount;
+                    SwingUtilities.invokeLater(() -> showNotice(n, seen));
+                }
+            }
+            if (c == Change.WEIGHTS) {
+                refresh(); // the weight under the mouse
+            }
         });
         view.addViewListener(this::refresh);
         Timer t = new Timer(500, e -> refreshFrameTime());
@@ -73,9 +94,30 @@ final class StatusBar extends JPanel {
 
     /** Shows a message in place of the hint for a few seconds. */
     void showMessage(String m) {
+        showMessage(m, 6000);
+    }
+
+    private void showMessage(String m, long millis) {
         message = m;
-        messageUntil = System.currentTimeMillis() + 6000;
+        messageUntil = System.currentTimeMillis() + millis;
+        messageCount++;
         refresh();
+    }
+
+    /** Shows a notice of the model, with the message a command showed meanwhile after it. */
+    private void showNotice(String n, int seenMessages) {
+        boolean other = messageCount > seenMessages && message != null && !message.startsWith(n);
+        showMessage(other ? n + " — " + message : n, 10_000);
+    }
+
+    /** The text shown in place of the hint now (for tests). */
+    String hintText() {
+        return hint.getText();
+    }
+
+    /** The weight shown for the brush, or "" (for tests). */
+    String weightText() {
+        return weight.isVisible() ? weight.getText() : "";
     }
 
     void refresh() {
@@ -91,6 +133,7 @@ final class StatusBar extends JPanel {
         } else {
             bone.setText("No bone selected");
         }
+        refreshWeight(b);
         boolean working = model.isBinding();
         busy.setVisible(working);
         if (working) {
@@ -107,6 +150,18 @@ final class StatusBar extends JPanel {
         }
         zoom.setText(Math.round(view.camera().scale() * 100) + " %");
         refreshFrameTime();
+    }
+
+    /** With the weight brush: the selected bone's weight under the mouse. */
+    private void refreshWeight(int b) {
+        boolean show = view.tool() instanceof WeightBrushTool && b >= 0 && view.pointerInside();
+        if (show) {
+            double w = model.weightAt(view.pointerPictureX(), view.pointerPictureY(), b);
+            weight.setText(Double.isNaN(w) ? (model.isBound() ? "Weight here: – (no picture)" : "Weight here: – (not bound)")
+                    : String.format(Locale.ROOT, "Weight here: %.2f", w));
+        }
+        weight.setVisible(show);
+        weightSeparator.setVisible(show);
     }
 
     private void refreshFrameTime() {

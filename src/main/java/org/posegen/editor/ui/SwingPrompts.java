@@ -29,7 +29,11 @@ import org.posegen.editor.ExportOptions;
 import org.posegen.io.InputException;
 import org.posegen.skeleton.SkeletonException;
 
-/** {@link Prompts} with Swing dialogs over a parent window; remembers the last folder used. */
+/**
+ * {@link Prompts} with Swing dialogs over a parent window. Save and export dialogs start where the
+ * suggested file is (the editor picks the folder, see {@code RecentFolders}); open dialogs in the
+ * folder they are given, else in the last folder used.
+ */
 public final class SwingPrompts implements Prompts {
     private final Component parent;
     private File lastFolder;
@@ -71,7 +75,15 @@ public final class SwingPrompts implements Prompts {
 
     @Override
     public Path openFile(String title, FileKind kind) {
+        return openFile(title, kind, null);
+    }
+
+    @Override
+    public Path openFile(String title, FileKind kind, Path folder) {
         JFileChooser fc = chooser(title, kind);
+        if (folder != null && Files.isDirectory(folder)) {
+            fc.setCurrentDirectory(folder.toFile());
+        }
         if (fc.showOpenDialog(parent) != JFileChooser.APPROVE_OPTION || fc.getSelectedFile() == null) {
             return null;
         }

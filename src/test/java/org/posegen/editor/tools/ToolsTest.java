@@ -177,4 +177,19 @@ class ToolsTest {
         model.undo();
         assertFalse(model.canUndo(), "one stroke, one edit");
     }
+
+    @Test
+    void hintsTellThatTheBindingFollowsByItself() {
+        MoveTool move = new MoveTool();
+        assertTrue(move.hint(context).contains("bound again when you let go"), move.hint(context));
+        WeightBrushTool b = new WeightBrushTool();
+        assertTrue(b.hint(context).startsWith("Paint weights of the bone you press on"), b.hint(context));
+        model.setMode(org.posegen.editor.Mode.FIT);
+        model.beginJointDrag(model.joints().jointOf(model.rig().indexOf("head"), true));
+        model.dragJointTo(210, 40);
+        model.endGesture(); // now binding in the background
+        assertFalse(model.isBound());
+        String h = b.hint(context);
+        assertTrue(h.contains("binding the picture") && !h.contains("Auto skinning"), h);
+    }
 }

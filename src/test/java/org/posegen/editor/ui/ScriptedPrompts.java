@@ -13,6 +13,8 @@ final class ScriptedPrompts implements Prompts {
     final Deque<Object> answers = new ArrayDeque<>();
     final List<String> failures = new ArrayList<>();
     final List<String> messages = new ArrayList<>();
+    /** Where each file question started: the open dialog's folder, the suggested file, the animation's folder. */
+    final List<Path> offered = new ArrayList<>();
 
     ScriptedPrompts answer(Object a) {
         answers.add(a);
@@ -44,17 +46,26 @@ final class ScriptedPrompts implements Prompts {
     }
 
     @Override
+    public Path openFile(String title, FileKind kind, Path folder) {
+        offered.add(folder);
+        return (Path) next(title);
+    }
+
+    @Override
     public Path saveFile(String title, FileKind kind, Path suggestion) {
+        offered.add(suggestion);
         return (Path) next(title);
     }
 
     @Override
     public PngRequest exportPng(Path suggestion, ExportOptions defaults, int w, int h) {
+        offered.add(suggestion);
         return (PngRequest) next("export PNG");
     }
 
     @Override
     public AnimationRequest exportAnimation(AnimationRequest defaults, List<String> poseChoices) {
+        offered.add(defaults.folder());
         return (AnimationRequest) next("export animation " + poseChoices);
     }
 
