@@ -116,6 +116,18 @@ final class GuiDriver implements AutoCloseable {
         idle();
     }
 
+    /** Waits up to {@code millis} for {@code condition} (checked on the EDT); true when it came true. */
+    boolean poll(BooleanSupplier condition, long millis) {
+        long end = System.currentTimeMillis() + millis;
+        while (!get(condition::getAsBoolean)) {
+            if (System.currentTimeMillis() > end) {
+                return false;
+            }
+            sleep(20);
+        }
+        return true;
+    }
+
     void waitFor(String what, BooleanSupplier condition, long millis) {
         long end = System.currentTimeMillis() + millis;
         while (!get(condition::getAsBoolean)) {
