@@ -108,7 +108,8 @@ public final class Binder implements AutoCloseable {
     /**
      * Computes the weights for {@code key} after {@code delayMillis} on the worker, replacing a
      * pending request, then calls {@code done} on the model's thread with the weights, or with null
-     * if the computation failed ({@code failed} gets the error) or was replaced.
+     * if the computation failed ({@code failed} gets the error); neither is called for a request that
+     * was replaced or cancelled.
      */
     public void request(Key key, SkeletonData rig, long delayMillis, Consumer<Weights> done, Consumer<RuntimeException> failed) {
         if (pending != null && key.equals(pendingKey)) {
@@ -124,11 +125,11 @@ public final class Binder implements AutoCloseable {
                 w = compute(key, rig);
             } catch (RuntimeException e) {
                 modelThread.execute(() -> {
-                    if (pending == self[0]) {
+                    if (pending == self[0]) { // a replaced request's failure is stale: drop it
                         pending = null;
                         pendingKey = null;
+                        failed.accept(e);
                     }
-                    failed.accept(e);
                 });
                 return;
             }

@@ -56,7 +56,6 @@ public final class EditorModel implements AutoCloseable {
     private final Binder binder;
     private final List<ModelListener> listeners = new CopyOnWriteArrayList<>();
     private final History history = new History();
-    private UndoableEdit savePoint;
     private Path projectFile;
 
     private BufferedImage picture;
@@ -254,11 +253,11 @@ public final class EditorModel implements AutoCloseable {
 
     /** True when there are changes since the document was opened or saved. */
     public boolean isDirty() {
-        return history.current() != savePoint;
+        return !history.atSavePoint();
     }
 
     boolean isSavePoint(UndoableEdit e) {
-        return e == savePoint;
+        return history.isSavePoint(e);
     }
 
     public boolean canUndo() {
@@ -357,7 +356,9 @@ public final class EditorModel implements AutoCloseable {
             }
             fire(Change.BINDING);
         }, error -> {
-            bindFailure = error.getMessage();
+            if (k.equals(key) && r == rig) { // a failure for an older rig says nothing about this one
+                bindFailure = error.getMessage();
+            }
             fire(Change.BINDING);
         });
         fire(Change.BINDING);
@@ -461,7 +462,9 @@ public final class EditorModel implements AutoCloseable {
                 }
             }
             case ROTATE -> {
-                if (gestureRadians == 0) {
+                if (gestureRadians == 0) { // turned back to the start: no edit, and no rounding left behind
+                    rotations = rotationsBefore;
+                    refreshDisplay();
                     return;
                 }
                 perform(new RotateBoneEdit(this, gestureTarget, rig.bone(gestureTarget).name(), gestureRadians,
@@ -943,7 +946,7 @@ public final class EditorModel implements AutoCloseable {
         install(d);
         selected = -1;
         history.discardAllEdits();
-        savePoint = null;
+        history.markSaved(); // the state opened: clean
         projectFile = project;
         updateBinding(0);
         fire(Change.MODE);
@@ -966,7 +969,7 @@ public final class EditorModel implements AutoCloseable {
         ProjectFile.write(file, new ProjectFile.Project(picturePath, rig, settings, PoseMath.toPose(name, rig, rotations),
                 w == null ? null : org.posegen.io.WeightsIO.toJson(w, rig, mesh)));
         projectFile = file.toAbsolutePath();
-        savePoint = history.current();
+        history.markSaved();
         fire(Change.DOCUMENT);
     }
 

@@ -3,10 +3,18 @@ package org.posegen.editor;
 import javax.swing.undo.UndoManager;
 import javax.swing.undo.UndoableEdit;
 
-/** The undo history of one document: an {@link UndoManager} that tells which edit is next to undo. */
+/**
+ * The undo history of one document: an {@link UndoManager} that tells which edit is next to undo
+ * and remembers the saved state, also when the limit drops the oldest edits.
+ */
 final class History extends UndoManager {
     /** Edits kept before the oldest are dropped. */
     static final int LIMIT = 500;
+    /** A save point no state of the history can reach any more. */
+    private static final UndoableEdit UNREACHABLE = new javax.swing.undo.AbstractUndoableEdit();
+
+    /** The edit {@link #current()} returns in the saved state (null: nothing to undo), or {@link #UNREACHABLE}. */
+    private UndoableEdit savePoint;
 
     History() {
         setLimit(LIMIT);
@@ -15,5 +23,39 @@ final class History extends UndoManager {
     /** The edit {@link #undo()} would undo, or null when there is none: identifies the document state. */
     UndoableEdit current() {
         return editToBeUndone();
+    }
+
+    /** Remembers the present state as the saved one. */
+    void markSaved() {
+        savePoint = current();
+    }
+
+    /** True in the saved state. */
+    boolean atSavePoint() {
+        return current() == savePoint;
+    }
+
+    /** True when {@code e} is the edit whose state was saved (it must not merge later edits into it). */
+    boolean isSavePoint(UndoableEdit e) {
+        return e != null && e == savePoint;
+    }
+
+    /**
+     * When the oldest edits are dropped, "nothing left to undo" no longer means the state they
+     * started from: a save point there, or among the dropped, moves or becomes unreachable.
+     */
+    @Override
+    protected void trimEdits(int from, int to) {
+        if (from == 0 && from <= to && to < edits.size() && edits.get(to).canUndo()) { // the oldest done edits, not a redo branch
+            int saved = savePoint == null ? -1 : edits.indexOf(savePoint);
+            if (savePoint == null) {
+                savePoint = UNREACHABLE;
+            } else if (saved == to) {
+                savePoint = null; // the saved state is now the oldest one left
+            } else if (saved >= 0 && saved < to) {
+                savePoint = UNREACHABLE;
+            }
+        }
+        super.trimEdits(from, to);
     }
 }

@@ -1,7 +1,5 @@
 package org.posegen.editor.tools;
 
-import org.posegen.picking.Picker;
-
 /** Camera mouse control (thesis toolbar): drag to pan the view; a click selects the bone under it. */
 public final class CameraTool extends Tool {
     private double lastX, lastY, pressX, pressY;
@@ -54,9 +52,7 @@ public final class CameraTool extends Tool {
     @Override
     public void released(ToolContext c, Pointer p) {
         if (!dragging) {
-            Picker.Hit h = c.pick(p.x(), p.y());
-            c.model().selectBone(h.kind == Picker.Kind.BONE ? h.index
-                    : h.kind == Picker.Kind.CONTROL_POINT ? c.model().joints().primaryBone(h.index) : -1);
+            c.model().selectBone(boneUnder(c, p));
         }
         dragging = false;
     }

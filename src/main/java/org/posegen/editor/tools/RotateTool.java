@@ -5,7 +5,6 @@ import org.posegen.editor.Mode;
 import org.posegen.math.Angles;
 import org.posegen.mesh.CanvasMesh;
 import org.posegen.picking.Camera;
-import org.posegen.picking.Picker;
 import org.posegen.picking.RayTriangle;
 import org.posegen.scene.RiggedCharacter;
 
@@ -139,12 +138,9 @@ public final class RotateTool extends Tool {
 
     /** The bone under the pointer, else the bone that dominates the picture there, else -1. */
     private int boneAt(ToolContext c, Pointer p) {
-        Picker.Hit h = c.pick(p.x(), p.y());
-        if (h.kind == Picker.Kind.BONE) {
-            return h.index;
-        }
-        if (h.kind == Picker.Kind.CONTROL_POINT) {
-            return c.model().joints().primaryBone(h.index);
+        int picked = boneUnder(c, p);
+        if (picked >= 0) {
+            return picked;
         }
         RiggedCharacter ch = c.model().character();
         if (ch == null || c.model().mode() != Mode.POSE) {

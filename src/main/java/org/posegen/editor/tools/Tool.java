@@ -47,6 +47,16 @@ public abstract class Tool {
         c.model().cancelGesture();
     }
 
+    /** The bone under the pointer (a control point counts as its primary bone), or -1. */
+    protected static int boneUnder(ToolContext c, Pointer p) {
+        org.posegen.picking.Picker.Hit h = c.pick(p.x(), p.y());
+        return switch (h.kind) {
+            case BONE -> h.index;
+            case CONTROL_POINT -> c.model().joints().primaryBone(h.index);
+            default -> -1;
+        };
+    }
+
     /** Whether the pointer moved far enough from (x0, y0) to count as a drag. */
     protected static boolean beyondThreshold(double x0, double y0, Pointer p) {
         double dx = p.x() - x0, dy = p.y() - y0;

@@ -249,9 +249,11 @@ public final class SceneView implements ToolContext, ModelListener {
         }
     }
 
-    /** Blue, teal, yellow, red for 0, 1/3, 2/3, 1. */
+    private static final float[][] RAMP_STOPS = {{0.23f, 0.30f, 0.75f}, {0.30f, 0.75f, 0.65f}, {0.96f, 0.78f, 0.20f}, {0.85f, 0.16f, 0.10f}};
+
+    /** Blue, teal, yellow, red for 0, 1/3, 2/3, 1 (runs per vertex inside display: allocates nothing). */
     private static void ramp(float x, float[] out, int o) {
-        float[][] stops = {{0.23f, 0.30f, 0.75f}, {0.30f, 0.75f, 0.65f}, {0.96f, 0.78f, 0.20f}, {0.85f, 0.16f, 0.10f}};
+        float[][] stops = RAMP_STOPS;
         float t = Math.max(0f, Math.min(1f, x)) * 3f;
         int i = Math.min(2, (int) t);
         float f = t - i;

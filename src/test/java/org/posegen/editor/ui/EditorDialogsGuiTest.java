@@ -274,6 +274,8 @@ class EditorDialogsGuiTest {
         assertEquals(head, GuiDriver.get(() -> gui.model().selectedBone()), "H does not jump to hand_l");
         gui.key(KeyEvent.VK_H);
         gui.key(KeyEvent.VK_PAGE_DOWN);
+        // The key event can still be queued on a busy machine: wait for it before checking.
+        gui.poll(() -> gui.model().selectedBone() == head + 1, 3_000);
         assertEquals(head + 1, GuiDriver.get(() -> gui.model().selectedBone()), "Page Down selects the next bone");
     }
 

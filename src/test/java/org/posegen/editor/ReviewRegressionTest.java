@@ -1,0 +1,165 @@
+package org.posegen.editor;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.LinkedBlockingQueue;
+import java.util.concurrent.TimeUnit;
+
+import javax.imageio.ImageIO;
+
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.posegen.io.InputException;
+import org.posegen.scene.BindSettings;
+import org.posegen.skeleton.SkeletonException;
+import org.posegen.skinning.SkinningMethod;
+import org.posegen.skinning.Weights;
+
+/** Regression tests for bugs found in review, each named after what broke. */
+class ReviewRegressionTest {
+    @TempDir
+    Path dir;
+    private final ModelThread thread = new ModelThread();
+    private EditorModel model;
+
+    @BeforeEach
+    void open() throws Exception {
+        model = TestDocuments.model(thread, dir, Mode.POSE);
+    }
+
+    @AfterEach
+    void close() {
+        model.close();
+    }
+
+    @Test
+    void failureOfAReplacedBindRequestIsDropped() throws Exception {
+        LinkedBlockingQueue<Runnable> queue = new LinkedBlockingQueue<>();
+        try (Binder binder = new Binder(queue::add)) {
+            Binder.Key good = Binder.Key.of(model.mesh(), null, model.rig(), model.settings());
+            Binder.Key bad = new Binder.Key(good.mesh(), null, good.geometry(), good.settings(), -1); // sigma -1 fails
+            List<RuntimeException> failures = new ArrayList<>();
+            List<Weights> results = new ArrayList<>();
+            binder.request(bad, model.rig(), 0, results::add, failures::add);
+            Runnable failed = queue.poll(20, TimeUnit.SECONDS); // the failure, posted to the model's thread
+            binder.request(good, model.rig(), 0, results::add, failures::add); // replaces it before it is delivered
+            failed.run();
+            assertTrue(failures.isEmpty(), "the failure of a replaced request must not be reported");
+            assertTrue(binder.isBusy());
+            queue.poll(20, TimeUnit.SECONDS).run();
+            assertEquals(1, results.size());
+            assertFalse(binder.isBusy());
+        }
+    }
+
+    @Test
+    void undoingEveryEditPastTheHistoryLimitStillShowsUnsavedChanges() {
+        int b = model.rig().indexOf("head");
+        for (int i = 0; i <= History.LIMIT; i++) {
+            model.rotateBone(b, Math.toRadians(1), false);
+        }
+        while (model.canUndo()) {
+            model.undo();
+        }
+        assertTrue(model.isDirty(), "the oldest edit was dropped: undoing all the rest does not reach the opened state");
+    }
+
+    @Test
+    void savedStateIsCleanAgainAfterItsEditWasTrimmedAtTheLimit() {
+        int b = model.rig().indexOf("head");
+        model.rotateBone(b, Math.toRadians(1), false);
+        model.saveProject(dir.resolve("p.posegen"));
+        for (int i = 0; i < History.LIMIT; i++) {
+            model.rotateBone(b, Math.toRadians(1), false);
+        }
+        assertTrue(model.isDirty());
+        while (model.canUndo()) {
+            model.undo();
+        }
+        assertFalse(model.isDirty(), "back at the saved pose");
+    }
+
+    @Test
+    void undoingEverythingThenEditingAgainCanStillReachTheOpenedState() {
+        int b = model.rig().indexOf("head");
+        model.rotateBone(b, 0.1, false);
+        model.undo();
+        assertFalse(model.isDirty());
+        model.rotateBone(b, 0.2, false); // discards the redo branch
+        assertTrue(model.isDirty());
+        model.undo();
+        assertFalse(model.isDirty(), "back at the opened state");
+    }
+
+    @Test
+    void rotationDragThatEndsWhereItBeganLeavesThePoseExactlyAsItWas() {
+        int b = model.rig().indexOf("upper_arm_l");
+        model.rotateBone(b, 0.3, false);
+        double[] before = model.rotations();
+        model.beginRotation(b);
+        model.rotateLive(0.1);
+        model.rotateLive(0.2);
+        model.rotateLive(-0.3000000000000000444); // sums to 0 within rounding
+        model.rotateLive(0.1);
+        model.rotateLive(-0.1);
+        model.endGesture();
+        assertArrayEquals(before, model.rotations(), 0, "no edit was recorded, so the pose must not have drifted");
+    }
+
+    @Test
+    void pictureSmallerThanACellImports() throws Exception {
+        BufferedImage tiny = new BufferedImage(4, 3, BufferedImage.TYPE_INT_ARGB);
+        for (int y = 0; y < 3; y++) {
+            for (int x = 0; x < 4; x++) {
+                tiny.setRGB(x, y, 0xff336699);
+            }
+        }
+        Path f = dir.resolve("tiny.png");
+        ImageIO.write(tiny, "png", f.toFile());
+        try {
+            model.importPicture(f);
+        } catch (InputException e) {
+            return; // a clear refusal is fine
+        }
+        model.setMode(Mode.POSE);
+        model.bindNow();
+        model.undo();
+        assertEquals(TestDocuments.W, model.picture().getWidth());
+    }
+
+    @Test
+    void deletingBonesDownToOneKeepsTheModelUsable() {
+        model.setMode(Mode.FIT);
+        while (model.rig().boneCount() > 1) {
+            int victim = model.rig().boneCount() - 1;
+            model.deleteBone(victim);
+        }
+        assertThrows(SkeletonException.class, () -> model.deleteBone(0));
+        model.setMode(Mode.POSE);
+        model.bindNow();
+        model.rotateBone(0, 0.2, false);
+        model.selectBone(0);
+        model.addBone();
+        assertEquals(2, model.rig().boneCount());
+        model.deleteBone(0); // the root, with exactly one child
+        assertEquals(1, model.rig().boneCount());
+        model.bindNow();
+        while (model.canUndo()) {
+            model.undo();
+        }
+        model.bindNow();
+        assertFalse(model.isDirty());
+        assertNull(model.bindFailure());
+    }
+}
