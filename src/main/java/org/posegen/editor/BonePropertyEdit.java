@@ -1,21 +1,12 @@
 package org.posegen.editor;
 
-/** A bone's skinning reach or draw order changed; the bones do not move, so the mode stays. */
-final class BonePropertyEdit extends ModelEdit {
-    private final RigState before;
-    private final RigState after;
+/** A bone renamed, or its skinning reach or draw order changed; the bones do not move, so the mode stays. */
+final class BonePropertyEdit extends RigChangeEdit {
     private final String label;
 
     BonePropertyEdit(EditorModel model, String label, RigState before, RigState after) {
-        super(model);
-        this.before = before;
-        this.after = after;
+        super(model, before, after, null);
         this.label = label;
-    }
-
-    @Override
-    void apply(boolean toAfter) {
-        model.restoreRig(toAfter ? after : before, null);
     }
 
     @Override

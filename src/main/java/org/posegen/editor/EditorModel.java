@@ -670,7 +670,8 @@ public final class EditorModel implements AutoCloseable {
         }
         cancelGesture();
         SkeletonData after = RigEdits.rename(rig, bone, name);
-        perform(new RenameBoneEdit(this, old, after.bone(bone).name(), rigState(), new RigState(after, rotations, bone)));
+        perform(new BonePropertyEdit(this, "Rename bone " + old + " to " + after.bone(bone).name(), rigState(),
+                new RigState(after, rotations, bone)));
     }
 
     /** Replaces the rig (a rig file loaded); rotations carry over by bone name. */

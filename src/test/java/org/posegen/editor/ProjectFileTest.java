@@ -11,30 +11,12 @@ import java.nio.file.Path;
 import java.util.stream.Stream;
 
 import com.fasterxml.jackson.databind.JsonNode;
-import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.io.TempDir;
 import org.posegen.io.InputException;
 import org.posegen.io.Json;
 import org.posegen.skinning.SkinningMethod;
 
-class ProjectFileTest {
-    @TempDir
-    Path dir;
-    private final ModelThread thread = new ModelThread();
-    private EditorModel model;
-
-    @BeforeEach
-    void open() throws Exception {
-        model = TestDocuments.model(thread, dir, Mode.POSE);
-    }
-
-    @AfterEach
-    void close() {
-        model.close();
-    }
-
+class ProjectFileTest extends PoseDocumentTestBase {
     private Path write(String name, String json) throws Exception {
         Path f = dir.resolve(name);
         Files.writeString(f, json, StandardCharsets.UTF_8);

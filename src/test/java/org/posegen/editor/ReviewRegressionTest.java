@@ -16,10 +16,7 @@ import java.util.concurrent.TimeUnit;
 
 import javax.imageio.ImageIO;
 
-import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.io.TempDir;
 import org.posegen.io.InputException;
 import org.posegen.scene.BindSettings;
 import org.posegen.skeleton.SkeletonException;
@@ -27,22 +24,7 @@ import org.posegen.skinning.SkinningMethod;
 import org.posegen.skinning.Weights;
 
 /** Regression tests for bugs found in review, each named after what broke. */
-class ReviewRegressionTest {
-    @TempDir
-    Path dir;
-    private final ModelThread thread = new ModelThread();
-    private EditorModel model;
-
-    @BeforeEach
-    void open() throws Exception {
-        model = TestDocuments.model(thread, dir, Mode.POSE);
-    }
-
-    @AfterEach
-    void close() {
-        model.close();
-    }
-
+class ReviewRegressionTest extends PoseDocumentTestBase {
     @Test
     void failureOfAReplacedBindRequestIsDropped() throws Exception {
         LinkedBlockingQueue<Runnable> queue = new LinkedBlockingQueue<>();

@@ -12,32 +12,14 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Path;
 
-import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.io.TempDir;
 import org.posegen.skinning.BlendMode;
 import org.posegen.skinning.SkinningMethod;
 import org.posegen.skinning.WeightBrush;
 import org.posegen.skinning.Weights;
 
 /** The editor's hosting of the skinning controls: reach, draw order, blending, contour, the weight brush. */
-class SkinningControlsTest {
-    @TempDir
-    Path dir;
-    private final ModelThread thread = new ModelThread();
-    private EditorModel model;
-
-    @BeforeEach
-    void open() throws Exception {
-        model = TestDocuments.model(thread, dir, Mode.POSE);
-    }
-
-    @AfterEach
-    void close() {
-        model.close();
-    }
-
+class SkinningControlsTest extends PoseDocumentTestBase {
     private int bone(String n) {
         return model.rig().indexOf(n);
     }

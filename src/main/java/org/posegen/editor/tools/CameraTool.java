@@ -2,8 +2,8 @@ package org.posegen.editor.tools;
 
 /** Camera mouse control (thesis toolbar): drag to pan the view; a click selects the bone under it. */
 public final class CameraTool extends Tool {
-    private double lastX, lastY, pressX, pressY;
-    private boolean dragging;
+    private final DragGesture gesture = new DragGesture();
+    private double lastX, lastY;
 
     @Override
     public String id() {
@@ -32,17 +32,16 @@ public final class CameraTool extends Tool {
 
     @Override
     public void pressed(ToolContext c, Pointer p) {
-        lastX = pressX = p.x();
-        lastY = pressY = p.y();
-        dragging = false;
+        gesture.press(p);
+        lastX = p.x();
+        lastY = p.y();
     }
 
     @Override
     public void dragged(ToolContext c, Pointer p) {
-        if (!dragging && !beyondThreshold(pressX, pressY, p)) {
+        if (!gesture.track(p)) {
             return;
         }
-        dragging = true;
         c.camera().panByScreen(p.x() - lastX, p.y() - lastY);
         lastX = p.x();
         lastY = p.y();
@@ -51,14 +50,14 @@ public final class CameraTool extends Tool {
 
     @Override
     public void released(ToolContext c, Pointer p) {
-        if (!dragging) {
+        if (!gesture.moved()) {
             c.model().selectBone(boneUnder(c, p));
         }
-        dragging = false;
+        gesture.reset();
     }
 
     @Override
     public void cancel(ToolContext c) {
-        dragging = false;
+        gesture.reset();
     }
 }

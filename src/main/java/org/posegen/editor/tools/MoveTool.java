@@ -14,9 +14,8 @@ public final class MoveTool extends Tool {
     private enum Drag { NONE, JOINT, BONE }
 
     private Drag drag = Drag.NONE;
-    private double pressX, pressY;
+    private final DragGesture gesture = new DragGesture();
     private double grabX, grabY;
-    private boolean moved;
 
     @Override
     public String id() {
@@ -55,9 +54,7 @@ public final class MoveTool extends Tool {
         m.setMode(Mode.FIT);
         Camera cam = c.camera();
         Picker.Hit h = c.pick(p.x(), p.y());
-        pressX = p.x();
-        pressY = p.y();
-        moved = false;
+        gesture.press(p);
         double px = cam.toPictureX(p.x()), py = cam.toPictureY(p.y());
         switch (h.kind) {
             case CONTROL_POINT -> {
@@ -84,10 +81,9 @@ public final class MoveTool extends Tool {
 
     @Override
     public void dragged(ToolContext c, Pointer p) {
-        if (drag == Drag.NONE || (!moved && !beyondThreshold(pressX, pressY, p))) {
+        if (drag == Drag.NONE || !gesture.track(p)) {
             return;
         }
-        moved = true;
         Camera cam = c.camera();
         double px = cam.toPictureX(p.x()), py = cam.toPictureY(p.y());
         if (drag == Drag.JOINT) {

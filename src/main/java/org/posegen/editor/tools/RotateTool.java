@@ -18,9 +18,8 @@ public final class RotateTool extends Tool {
     private final int direction;
     private final double[] tuv = new double[3];
     private int bone = -1;
-    private double pressX, pressY;
+    private final DragGesture gesture = new DragGesture();
     private double lastAngle;
-    private boolean dragging;
 
     /** @param counterClockwise the direction a click turns */
     public RotateTool(boolean counterClockwise) {
@@ -68,9 +67,7 @@ public final class RotateTool extends Tool {
         EditorModel m = c.model();
         m.setMode(Mode.POSE);
         bone = boneAt(c, p);
-        dragging = false;
-        pressX = p.x();
-        pressY = p.y();
+        gesture.press(p);
         m.selectBone(bone);
         if (bone >= 0) {
             lastAngle = pointerAngle(c, p);
@@ -83,11 +80,10 @@ public final class RotateTool extends Tool {
             return;
         }
         EditorModel m = c.model();
-        if (!dragging) {
-            if (!beyondThreshold(pressX, pressY, p)) {
+        if (!gesture.moved()) {
+            if (!gesture.track(p)) {
                 return;
             }
-            dragging = true;
             m.beginRotation(bone);
         }
         double a = pointerAngle(c, p);
@@ -110,18 +106,18 @@ public final class RotateTool extends Tool {
         if (bone < 0) {
             return;
         }
-        if (dragging) {
+        if (gesture.moved()) {
             c.model().endGesture();
         } else {
             c.model().rotateBone(bone, direction * c.rotationStep(), false);
         }
-        dragging = false;
+        gesture.reset();
         bone = -1;
     }
 
     @Override
     public void cancel(ToolContext c) {
-        dragging = false;
+        gesture.reset();
         bone = -1;
         super.cancel(c);
     }
