@@ -15,10 +15,11 @@ import org.posegen.skeleton.SkeletonData;
  * <p>A vertex takes its distance from the opaque cells around it (the up to four whose centres
  * surround it) plus its offset to their centres; a vertex over transparent pixels (the rim of a
  * trimmed mesh, the background of an untrimmed one) takes it from the nearest opaque cell instead,
- * so it follows the part next to it. Each bone's run stops at {@code sigma * reach * sqrt(120)},
- * where its Gaussian is below {@code e^-60} of one at distance 0; a vertex no bone reaches (an
- * island without a bone, or farther than that from every bone) falls back to its nearest bone by
- * straight distance. Bones are spread over the cores, one scratch grid per worker.
+ * so it follows the part next to it. Each bone's run stops where its Gaussian can no longer reach
+ * {@code e^-60} of the nearest bone's at any vertex (widened until that holds, so the bound never
+ * changes a weight); a vertex no bone reaches at any distance (an island without a bone) falls back
+ * to its nearest bone by straight distance. Bones are spread over the cores, one scratch grid per
+ * worker.
  */
 final class ContourSkinning {
     /** Anchor cells per vertex. */
@@ -29,6 +30,17 @@ final class ContourSkinning {
 
     /** Contour weights; see the class comment. {@code alphaMask} null treats the whole picture as opaque. */
     static Weights compute(CanvasMesh mesh, SkeletonData skeleton, double sigma, byte[] alphaMask) {
+        return compute(mesh, skeleton, sigma, alphaMask, START_REACH);
+    }
+
+    /** First guess of how far, in sigmas, a vertex may lie from its nearest bone (see compute). */
+    static final double START_REACH = 4;
+
+    /**
+     * Contour weights, starting with bounds for vertices up to {@code startReach} sigmas from their
+     * nearest bone ({@code +Infinity}: unbounded runs, the reference the bounds must reproduce).
+     */
+    static Weights compute(CanvasMesh mesh, SkeletonData skeleton, double sigma, byte[] alphaMask, double startReach) {
         SkinningService.checkSigma(sigma);
         ShapeGrid grid = ShapeGrid.of(mesh.pictureWidth(), mesh.pictureHeight(), alphaMask);
         int n = mesh.vertexCount();
@@ -42,18 +54,43 @@ final class ContourSkinning {
         for (int b = 0; b < nb; b++) {
             s[b] = sigma * skeleton.bone(b).reach();
         }
-        // out first holds each vertex's distance to each bone (+Inf = unreachable), then its weights.
+        // out first holds each vertex's distance to each bone (+Inf = not reached), then its weights.
         float[] out = new float[n * nb];
-        int workers = Math.max(1, Math.min(nb, Runtime.getRuntime().availableProcessors()));
-        AtomicInteger next = new AtomicInteger();
-        IntStream.range(0, workers).parallel().forEach(worker -> {
-            GridGeodesic geodesic = new GridGeodesic(grid);
-            for (int b = next.getAndIncrement(); b < nb; b = next.getAndIncrement()) {
-                double limit = s[b] * Math.sqrt(2 * SkinningService.LOG_CUTOFF);
-                boolean reached = geodesic.run(seg[4 * b], seg[4 * b + 1], seg[4 * b + 2], seg[4 * b + 3], limit);
-                sample(reached ? geodesic.distances() : null, anchorCell, anchorOffset, out, nb, b);
+        double sMin = Double.MAX_VALUE, sMax = 0;
+        for (double x : s) {
+            sMin = Math.min(sMin, x);
+            sMax = Math.max(sMax, x);
+        }
+        // Each bone's run is bounded where it can no longer matter: beyond limit(b) its term is below
+        // e^-60 of the nearest bone's for every vertex whose nearest bone lies within m. Start with
+        // m = startReach sigmas; if some vertex's nearest bone is farther (or no bone reached it), widen the
+        // bounds to that (or lift them) and measure again, so the cut never changes a weight.
+        double m = startReach * sMin;
+        double[] limit = new double[nb];
+        for (int round = 0; ; round++) {
+            for (int b = 0; b < nb; b++) {
+                limit[b] = Double.isInfinite(m) ? Double.POSITIVE_INFINITY : Math.sqrt(s[b] * s[b]
+                        * (2 * SkinningService.LOG_CUTOFF + 2 * Math.log(sMax / s[b])) + m * m * (s[b] / sMin) * (s[b] / sMin));
             }
-        });
+            measure(grid, seg, limit, anchorCell, anchorOffset, out, nb);
+            double farthest = 0;
+            boolean unreached = false;
+            for (int v = 0; v < n; v++) {
+                float nearest = Float.POSITIVE_INFINITY;
+                for (int b = 0, o = v * nb; b < nb; b++) {
+                    nearest = Math.min(nearest, out[o + b]);
+                }
+                if (nearest == Float.POSITIVE_INFINITY) {
+                    unreached = true;
+                } else {
+                    farthest = Math.max(farthest, nearest);
+                }
+            }
+            if (Double.isInfinite(m) || (!unreached && farthest <= m)) {
+                break;
+            }
+            m = unreached ? Double.POSITIVE_INFINITY : farthest;
+        }
 
         double[] logNorm = new double[nb];
         double[] inv2s2 = new double[nb];
@@ -119,6 +156,20 @@ final class ContourSkinning {
                 cell[k + j] = -1;
             }
         }
+    }
+
+    /** Geodesic distance from every bone (bounded by {@code limit}) to every vertex, into {@code out}. */
+    private static void measure(ShapeGrid grid, double[] seg, double[] limit, int[] anchorCell, float[] anchorOffset,
+                                float[] out, int nb) {
+        int workers = Math.max(1, Math.min(nb, Runtime.getRuntime().availableProcessors()));
+        AtomicInteger next = new AtomicInteger();
+        IntStream.range(0, workers).parallel().forEach(worker -> {
+            GridGeodesic geodesic = new GridGeodesic(grid);
+            for (int b = next.getAndIncrement(); b < nb; b = next.getAndIncrement()) {
+                boolean reached = geodesic.run(seg[4 * b], seg[4 * b + 1], seg[4 * b + 2], seg[4 * b + 3], limit[b]);
+                sample(reached ? geodesic.distances() : null, anchorCell, anchorOffset, out, nb, b);
+            }
+        });
     }
 
     /** Writes bone {@code b}'s distance of every vertex into column b of {@code out}. */
