@@ -18,14 +18,7 @@ public final class RigEdits {
 
     /** The rest positions of all bones, four doubles per bone, into {@code out}. */
     public static double[] positions(SkeletonData rig, double[] out) {
-        for (int b = 0; b < rig.boneCount(); b++) {
-            BoneData d = rig.bone(b);
-            out[4 * b] = d.startX();
-            out[4 * b + 1] = d.startY();
-            out[4 * b + 2] = d.endX();
-            out[4 * b + 3] = d.endY();
-        }
-        return out;
+        return rig.restSegments(out);
     }
 
     /**

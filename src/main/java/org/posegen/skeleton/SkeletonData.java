@@ -209,6 +209,18 @@ public final class SkeletonData {
         return p >= 0 && p < subtreeSize[ancestor];
     }
 
+    /** The rest segments of all bones, x0 y0 x1 y1 per bone, into {@code out} (length {@code 4 * boneCount}), which is returned. */
+    public double[] restSegments(double[] out) {
+        for (int b = 0; b < bones.length; b++) {
+            BoneData d = bones[b];
+            out[4 * b] = d.startX();
+            out[4 * b + 1] = d.startY();
+            out[4 * b + 2] = d.endX();
+            out[4 * b + 3] = d.endY();
+        }
+        return out;
+    }
+
     /** Bounding box of all bone ends: {minX, minY, maxX, maxY}. */
     public double[] bounds() {
         double[] r = {Double.MAX_VALUE, Double.MAX_VALUE, -Double.MAX_VALUE, -Double.MAX_VALUE};

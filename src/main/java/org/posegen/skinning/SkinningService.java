@@ -4,7 +4,6 @@ import java.util.stream.IntStream;
 
 import org.posegen.math.Geometry;
 import org.posegen.mesh.CanvasMesh;
-import org.posegen.skeleton.BoneData;
 import org.posegen.skeleton.SkeletonData;
 
 /**
@@ -179,17 +178,9 @@ public final class SkinningService {
         return Math.max(best, 0);
     }
 
-    /** Rest segments of all bones, x0 y0 x1 y1 per bone. */
+    /** Rest segments of all bones, x0 y0 x1 y1 per bone, in a new array. */
     static double[] segments(SkeletonData skeleton) {
-        double[] s = new double[4 * skeleton.boneCount()];
-        for (int b = 0; b < skeleton.boneCount(); b++) {
-            BoneData d = skeleton.bone(b);
-            s[4 * b] = d.startX();
-            s[4 * b + 1] = d.startY();
-            s[4 * b + 2] = d.endX();
-            s[4 * b + 3] = d.endY();
-        }
-        return s;
+        return skeleton.restSegments(new double[4 * skeleton.boneCount()]);
     }
 
     interface RangeTask {
