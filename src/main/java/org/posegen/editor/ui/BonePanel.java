@@ -90,7 +90,7 @@ final class BonePanel extends JPanel {
         angle.addChangeListener(e -> {
             if (!updating && model.selectedBone() >= 0) {
                 double v = angleModel.getNumber().doubleValue();
-                commands.setAngle(model.selectedBone(), v);
+                commands.pose().setAngle(model.selectedBone(), v);
             }
         });
         reach.setName("bone.reach");
@@ -98,14 +98,14 @@ final class BonePanel extends JPanel {
         reach.setToolTipText("How far the bone's skinning influence reaches, times sigma (1 = normal; the torso can reach further than a hand)");
         reach.addChangeListener(e -> {
             if (!updating && model.selectedBone() >= 0) {
-                commands.setReach(model.selectedBone(), reachModel.getNumber().doubleValue());
+                commands.skeleton().setReach(model.selectedBone(), reachModel.getNumber().doubleValue());
             }
         });
         order.setName("bone.order");
         order.setToolTipText("Draw order: where parts overlap, the bone with the larger number is drawn in front");
         order.addChangeListener(e -> {
             if (!updating && model.selectedBone() >= 0) {
-                commands.setOrder(model.selectedBone(), orderModel.getNumber().intValue());
+                commands.skeleton().setOrder(model.selectedBone(), orderModel.getNumber().intValue());
             }
         });
         int y = 0;
@@ -195,7 +195,7 @@ final class BonePanel extends JPanel {
         if (updating || b < 0 || name.getText().strip().equals(model.rig().bone(b).name())) {
             return;
         }
-        commands.renameBone(b, name.getText());
+        commands.skeleton().renameBone(b, name.getText());
         refresh();
     }
 

@@ -126,7 +126,7 @@ public final class EditorApp {
         }
         EditorWindow w = new EditorWindow(model);
         if (model.mode() == Mode.FIT) {
-            w.showStatus("The biped is placed over the picture: " + Commands.FIT_HINT);
+            w.showStatus("The biped is placed over the picture: " + FileCommands.FIT_HINT);
         }
         return w;
     }

@@ -89,28 +89,28 @@ final class EditorBenchmark {
         inter.put("undo the drag", timed(view, () -> w.commands().undo()));
         inter.put("redo the drag", timed(view, () -> w.commands().redo()));
         inter.put("rotate-tool click (3 degrees)", timed(view, () -> model.posing().rotateBone(bone, Math.toRadians(3), false)));
-        PoseLibrary.Entry wave = call(() -> w.commands().poses().stream().filter(e -> e.name().equals("wave")).findFirst()
-                .orElse(w.commands().poses().isEmpty() ? null : w.commands().poses().get(0)));
+        PoseLibrary.Entry wave = call(() -> w.commands().pose().poses().stream().filter(e -> e.name().equals("wave")).findFirst()
+                .orElse(w.commands().pose().poses().isEmpty() ? null : w.commands().pose().poses().get(0)));
         if (wave != null) {
             inter.put("load pose '" + wave.name() + "' (commit)", timed(view, () -> {
-                w.commands().loadPose(wave);
-                w.commands().animator().stop();
+                w.commands().pose().loadPose(wave);
+                w.commands().pose().animator().stop();
             }));
         }
         inter.put("reset to rest pose", timed(view, () -> {
-            w.commands().resetPose();
-            w.commands().animator().stop();
+            w.commands().pose().resetPose();
+            w.commands().pose().animator().stop();
         }));
         inter.put("auto skinning, binary", timed(view, () -> {
-            w.commands().autoSkinning(SkinningMethod.BINARY, Double.NaN);
+            w.commands().skinning().autoSkinning(SkinningMethod.BINARY, Double.NaN);
             model.bindNow();
         }));
         inter.put("auto skinning, gaussian sigma 20", timed(view, () -> {
-            w.commands().autoSkinning(SkinningMethod.GAUSSIAN, 20);
+            w.commands().skinning().autoSkinning(SkinningMethod.GAUSSIAN, 20);
             model.bindNow();
         }));
         inter.put("auto skinning, contour sigma 20", timed(view, () -> {
-            w.commands().autoSkinning(SkinningMethod.CONTOUR, 20);
+            w.commands().skinning().autoSkinning(SkinningMethod.CONTOUR, 20);
             model.bindNow();
         }));
         inter.put("undo auto skinning (cached)", timed(view, () -> w.commands().undo()));
@@ -132,7 +132,7 @@ final class EditorBenchmark {
             Path project = dir.resolve("bench.posegen");
             inter.put("save project", timed(view, () -> model.loader().saveProject(project)));
             inter.put("open project (+ bind)", timed(view, () -> {
-                w.commands().openProjectIO(project);
+                w.commands().file().openProjectIO(project);
                 model.bindNow();
             }));
             Files.deleteIfExists(png);

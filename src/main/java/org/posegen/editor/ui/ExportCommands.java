@@ -19,6 +19,10 @@ import org.posegen.skeleton.LocalPose;
  * window). Runs on the event thread.
  */
 final class ExportCommands {
+    /** Choice names for the animation dialog's pose lists. */
+    static final String CURRENT_POSE = "Current pose";
+    static final String REST_POSE = "Rest pose";
+
     private final Commands c;
     private OffscreenRenderer offscreen;
 
@@ -33,14 +37,8 @@ final class ExportCommands {
         return offscreen;
     }
 
-    /** The name exports are derived from: the project's, else the picture's. */
-    String baseName() {
-        Path base = c.model().projectFile() != null ? c.model().projectFile() : c.model().document().picturePath();
-        return base == null ? "posegen" : Commands.stem(base);
-    }
-
     void exportPng() {
-        Path suggestion = c.folderFor(RecentFolders.Kind.EXPORT).resolve(baseName() + "_posed.png");
+        Path suggestion = c.folderFor(RecentFolders.Kind.EXPORT).resolve(c.baseName() + "_posed.png");
         ExportOptions defaults = new ExportOptions(1, false, false);
         Prompts.PngRequest r = c.prompts().exportPng(suggestion, defaults, c.model().picture().getWidth(), c.model().picture().getHeight());
         if (r == null) {
@@ -59,9 +57,9 @@ final class ExportCommands {
     /** The names offered as start and target of an animation. */
     List<String> animationPoseChoices() {
         List<String> r = new ArrayList<>();
-        r.add(Commands.CURRENT_POSE);
-        r.add(Commands.REST_POSE);
-        for (PoseLibrary.Entry e : c.poses()) {
+        r.add(CURRENT_POSE);
+        r.add(REST_POSE);
+        for (PoseLibrary.Entry e : c.pose().poses()) {
             r.add(e.label());
         }
         return r;
@@ -71,10 +69,10 @@ final class ExportCommands {
         // The folder of the last PNG or animation export, else a new frames folder in the project's or home folder.
         Path folder = c.folders().last(RecentFolders.Kind.EXPORT);
         if (folder == null) {
-            folder = c.folderFor(RecentFolders.Kind.EXPORT).resolve(baseName() + "_frames");
+            folder = c.folderFor(RecentFolders.Kind.EXPORT).resolve(c.baseName() + "_frames");
         }
-        String target = c.poses().isEmpty() ? Commands.REST_POSE : c.poses().get(c.poses().size() > 4 ? 4 : 0).label();
-        Prompts.AnimationRequest d = new Prompts.AnimationRequest(folder, "frame", 24, Commands.CURRENT_POSE, target,
+        String target = c.pose().poses().isEmpty() ? REST_POSE : c.pose().poses().get(c.pose().poses().size() > 4 ? 4 : 0).label();
+        Prompts.AnimationRequest d = new Prompts.AnimationRequest(folder, "frame", 24, CURRENT_POSE, target,
                 new ExportOptions(1, false, false));
         Prompts.AnimationRequest r = c.prompts().exportAnimation(d, animationPoseChoices());
         if (r == null) {
@@ -92,13 +90,13 @@ final class ExportCommands {
 
     /** Local rotations for a pose choice of the animation dialog. */
     LocalPose rotationsOf(String choice) {
-        if (Commands.CURRENT_POSE.equals(choice)) {
+        if (CURRENT_POSE.equals(choice)) {
             return c.model().pose();
         }
-        if (Commands.REST_POSE.equals(choice)) {
+        if (REST_POSE.equals(choice)) {
             return LocalPose.rest(c.model().rig());
         }
-        for (PoseLibrary.Entry e : c.poses()) {
+        for (PoseLibrary.Entry e : c.pose().poses()) {
             if (e.label().equals(choice)) {
                 return PoseIO.readLocal(e.file(), c.model().rig());
             }

@@ -209,7 +209,7 @@ class EditorDialogsGuiTest {
     @Order(8)
     void theProgressDialogCancelsAnExport() throws Exception {
         Path frames = dir.resolve("many");
-        gui.prompts.answer(new Prompts.AnimationRequest(frames, "f", 400, Commands.CURRENT_POSE, "jump",
+        gui.prompts.answer(new Prompts.AnimationRequest(frames, "f", 400, ExportCommands.CURRENT_POSE, "jump",
                 new ExportOptions(1, true, true)));
         JDialog d = openDialog("file.exportAnimation", "Exporting animation");
         gui.waitFor("a few frames are written", () -> countWritten(frames) >= 3, 20_000);

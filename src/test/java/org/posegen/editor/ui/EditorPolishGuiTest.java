@@ -171,7 +171,7 @@ class EditorPolishGuiTest {
             gui.model().gestures().endPaint();
             return gui.model().character().weights().values().clone();
         });
-        GuiDriver.on(() -> gui.window.commands().setReach(bone("spine"), 1.8));
+        GuiDriver.on(() -> gui.window.commands().skeleton().setReach(bone("spine"), 1.8));
         gui.idle();
         String h = hint();
         assertTrue(h.startsWith("Painted weights replaced by a new gaussian bind; Undo restores them"), h);

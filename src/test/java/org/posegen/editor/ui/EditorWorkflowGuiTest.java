@@ -226,7 +226,7 @@ class EditorWorkflowGuiTest {
         gui.click(named("pose.wave"));
         // the click may not have started the tween yet: wait for the pose edit and for the tween to end
         gui.waitFor("the tween ends", () -> "Undo Load pose wave".equals(model().undoName())
-                && !gui.window.commands().animator().isRunning(), 5_000);
+                && !gui.window.commands().pose().animator().isRunning(), 5_000);
         gui.idle();
         assertEquals(40, angleDeg("upper_arm_r"), 0.01);
         assertEquals(95, angleDeg("lower_arm_r"), 0.01);
@@ -293,7 +293,7 @@ class EditorWorkflowGuiTest {
         gui.click(named("pose.wave"));
         // the click may not have started the tween yet: wait for the pose edit and for the tween to end
         gui.waitFor("the tween ends", () -> "Undo Load pose wave".equals(model().undoName())
-                && !gui.window.commands().animator().isRunning(), 5_000);
+                && !gui.window.commands().pose().animator().isRunning(), 5_000);
         Path png = dir.resolve("posed.png");
         gui.prompts.answer(new Prompts.PngRequest(png, new ExportOptions(1, false, false)));
         gui.perform("file.exportPng");
@@ -371,7 +371,7 @@ class EditorWorkflowGuiTest {
     @Order(10)
     void exportAnimationWritesNumberedFrames() throws Exception {
         Path frames = dir.resolve("frames");
-        gui.prompts.answer(new Prompts.AnimationRequest(frames, "walkin", 5, Commands.CURRENT_POSE, "jump",
+        gui.prompts.answer(new Prompts.AnimationRequest(frames, "walkin", 5, ExportCommands.CURRENT_POSE, "jump",
                 new ExportOptions(1, false, false)));
         gui.perform("file.exportAnimation");
         gui.waitFor("the export finishes", () -> Files.exists(frames.resolve("walkin_0005.png"))

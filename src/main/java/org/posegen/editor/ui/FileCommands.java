@@ -1,0 +1,140 @@
+package org.posegen.editor.ui;
+
+import java.nio.file.Path;
+
+import org.posegen.editor.EditorSession;
+import org.posegen.editor.RecentFolders;
+import org.posegen.io.ProjectIO;
+import org.posegen.io.RigIO;
+import org.posegen.skeleton.SkeletonData;
+
+/**
+ * The File menu's commands: import a picture, open and save projects, load and save rigs, and
+ * the question about unsaved changes before the document is replaced. Runs on the event thread;
+ * failures propagate to the calling {@link EditorAction}, which reports them.
+ */
+final class FileCommands {
+    /** What to do after a picture is opened; the binding follows every fitting drag by itself. */
+    static final String FIT_HINT = "drag the control points onto the joints; the binding follows automatically;"
+            + " then pick a pose or rotate bones";
+
+    private final Commands c;
+
+    FileCommands(Commands c) {
+        this.c = c;
+    }
+
+    private EditorSession model() {
+        return c.model();
+    }
+
+    void importPicture() {
+        Path f = c.prompts().openFile("Import picture", Prompts.FileKind.PICTURE, c.folderFor(RecentFolders.Kind.PICTURE));
+        if (f != null) {
+            importPicture(f);
+        }
+    }
+
+    void importPicture(Path f) {
+        c.view().cancelGesture();
+        model().loader().importPicture(f);
+        c.folders().used(RecentFolders.Kind.PICTURE, f);
+        c.setTool(c.moveTool);
+        c.status("Imported " + f.getFileName() + " (" + model().picture().getWidth() + "x" + model().picture().getHeight()
+                + "): " + FIT_HINT);
+    }
+
+    void openProject() {
+        if (!confirmDiscard("opening another project")) {
+            return;
+        }
+        Path f = c.prompts().openFile("Open project", Prompts.FileKind.PROJECT, c.folderFor(RecentFolders.Kind.PROJECT));
+        if (f != null) {
+            openProjectIO(f);
+        }
+    }
+
+    /** Opens a project without asking about unsaved changes (the caller has). */
+    void openProjectIO(Path f) {
+        c.view().cancelGesture();
+        model().loader().openProject(f);
+        c.folders().used(RecentFolders.Kind.PROJECT, f);
+        c.setTool(c.lastRotateTool());
+        c.view().fitPicture();
+        c.status("Opened " + f.getFileName());
+    }
+
+    /** Saves to the project file, asking for one if there is none. @return whether it was saved */
+    boolean saveProject() {
+        if (model().projectFile() == null) {
+            return saveProjectAs();
+        }
+        model().loader().saveProject(model().projectFile());
+        c.status("Saved " + model().projectFile().getFileName());
+        return true;
+    }
+
+    boolean saveProjectAs() {
+        String name = model().projectFile() != null ? model().projectFile().getFileName().toString()
+                : c.baseName() + "." + ProjectIO.EXTENSION;
+        Path suggestion = c.folderFor(RecentFolders.Kind.PROJECT).resolve(name);
+        Path f = c.prompts().saveFile("Save project as", Prompts.FileKind.PROJECT, suggestion);
+        if (f == null) {
+            return false;
+        }
+        model().loader().saveProject(f);
+        c.folders().used(RecentFolders.Kind.PROJECT, f);
+        c.status("Saved " + f.getFileName());
+        return true;
+    }
+
+    /**
+     * Asks about unsaved changes before {@code action}.
+     *
+     * @return true if the caller may go on (saved, discarded, or nothing to save)
+     */
+    boolean confirmDiscard(String action) {
+        if (!model().isDirty()) {
+            return true;
+        }
+        return switch (c.prompts().unsavedChanges(documentName(), action)) {
+            case SAVE -> saveProject();
+            case DISCARD -> true;
+            case CANCEL -> false;
+        };
+    }
+
+    /** The project's file name, or "Untitled". */
+    String documentName() {
+        return model().projectFile() == null ? "Untitled" : model().projectFile().getFileName().toString();
+    }
+
+    void loadRig() {
+        Path f = c.prompts().openFile("Load rig", Prompts.FileKind.RIG, c.folderFor(RecentFolders.Kind.RIG));
+        if (f == null) {
+            return;
+        }
+        SkeletonData rig = RigIO.read(f);
+        c.folders().used(RecentFolders.Kind.RIG, f);
+        model().rigOperations().replaceRig(rig, "Load rig " + f.getFileName());
+        c.setTool(c.moveTool);
+        c.status("Loaded rig " + rig.name() + " (" + rig.boneCount() + " bones) from " + f.getFileName());
+    }
+
+    void saveRig() {
+        Path suggestion = c.folderFor(RecentFolders.Kind.RIG).resolve(c.baseName() + ".rig.json");
+        Path f = c.prompts().saveFile("Save rig", Prompts.FileKind.RIG, suggestion);
+        if (f != null) {
+            RigIO.write(f, model().rig());
+            c.folders().used(RecentFolders.Kind.RIG, f);
+            c.status("Saved rig to " + f.getFileName());
+        }
+    }
+
+    /** Closes the window unless the user cancels at the question about unsaved changes. */
+    void quit() {
+        if (confirmDiscard("quitting") && c.window() != null) {
+            c.window().dispose();
+        }
+    }
+}
