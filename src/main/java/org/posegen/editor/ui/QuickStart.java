@@ -24,12 +24,12 @@ final class QuickStart {
         l.add("   joints; drag a bone's middle to move it with its children.");
         l.add("3. The picture is bound to the bones by itself after every drag (\"Binding…\");");
         l.add("   " + named(actions, "skin.auto") + " binds again with another method, sigma or blending.");
-        l.add("4. Pose: click a pose button (wave, walk, ...), or with the rotate tools ("
-                + keys(actions, "tool.rotateCcw") + ", " + keys(actions, "tool.rotateCw") + ")");
-        l.add("   click a bone to turn it one step, drag it to turn it freely; "
-                + keys(actions, "pose.ccw1") + " / " + keys(actions, "pose.cw1") + " turn the");
-        l.add("   selected bone 1° (" + keys(actions, "pose.ccw10") + ": 10°). " + named(actions, "pose.angle")
-                + " types an angle.");
+        l.add("4. Pose: click a pose button (wave, walk, ...; Ctrl+1 to Ctrl+9 load the");
+        l.add("   first nine), or with the rotate tools (" + keys(actions, "tool.rotateCcw") + ", "
+                + keys(actions, "tool.rotateCw") + ") click a bone to turn it one");
+        l.add("   step, drag it to turn it freely. " + keys(actions, "pose.ccw1") + " / " + keys(actions, "pose.cw1")
+                + " turn the");
+        l.add("   selected bone 1° (" + keys(actions, "pose.ccw10") + ": 10°). " + named(actions, "pose.angle") + ".");
         l.add("5. " + menuItem(actions, "File", "file.exportPng") + ", or " + named(actions, "file.exportAnimation") + ".");
         l.add("");
         l.add("Wheel: zoom. Middle button (or " + named(actions, "tool.camera") + "): pan.");
