@@ -18,6 +18,8 @@ public enum Change {
     SELECTION,
     /** Fit or pose mode changed. */
     MODE,
+    /** The clip on the timeline changed (keys, ease, rate, loop), or the playhead moved. */
+    TIMELINE,
     /** The project file, the dirty flag or the undo history changed (title, undo/redo menu items). */
     DOCUMENT
 }

@@ -370,6 +370,7 @@ public final class EditorSession implements AutoCloseable {
                 case PICTURE -> fire(Change.PICTURE);
                 case RIG -> fire(Change.RIG);
                 case SETTINGS -> fire(Change.SETTINGS);
+                case TIMELINE -> fire(Change.TIMELINE);
                 default -> {
                 }
             }

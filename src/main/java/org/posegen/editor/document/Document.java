@@ -10,6 +10,7 @@ import java.util.Set;
 import java.util.WeakHashMap;
 import java.util.concurrent.CopyOnWriteArrayList;
 
+import org.posegen.animation.Timeline;
 import org.posegen.mesh.AlphaMask;
 import org.posegen.mesh.CanvasMesh;
 import org.posegen.skeleton.LocalPose;
@@ -22,7 +23,8 @@ import org.posegen.skinning.Weights;
  * The open document, the one thing undoable edits change: the picture (TYPE_INT_ARGB) and the file
  * it came from, its canvas mesh and alpha mask, the rest rig, the skinning settings, the pose (as
  * {@link LocalPose} local rotations) and the weight maps painted by hand, each kept by the
- * {@link WeightKey} it was painted for (kept for undo, never evicted).
+ * {@link WeightKey} it was painted for (kept for undo, never evicted), and the clip being made on
+ * the timeline ({@link Timeline}; a new document has one without keys).
  *
  * <p>Every setter keeps the document consistent (the pose always has one rotation per bone, the
  * mesh always fits the picture). Setters called inside {@link #change(Runnable)} are reported to
@@ -45,6 +47,7 @@ public final class Document {
     private BindSettings settings;
     private LocalPose pose;
     private WeightKey key;
+    private Timeline timeline = Timeline.empty(null);
 
     public Document(DocumentState state) {
         install(state);
@@ -90,6 +93,11 @@ public final class Document {
     /** What the weights of this document depend on now. */
     public WeightKey weightKey() {
         return key;
+    }
+
+    /** The clip being made: its keys, frame rate and loop. */
+    public Timeline timeline() {
+        return timeline;
     }
 
     /** The painted weight map for {@code k}, or null. The live object: change it through {@link #paint}. */
@@ -179,6 +187,14 @@ public final class Document {
         change(() -> {
             pose = p;
             touch(DocumentPart.POSE);
+        });
+    }
+
+    /** A new timeline: a key added, moved or deleted, another ease, rate or loop, a new or opened clip. */
+    public void setTimeline(Timeline t) {
+        change(() -> {
+            timeline = t;
+            touch(DocumentPart.TIMELINE);
         });
     }
 

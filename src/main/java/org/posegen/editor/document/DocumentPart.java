@@ -11,5 +11,7 @@ public enum DocumentPart {
     /** The pose. */
     POSE,
     /** The painted weight maps. */
-    WEIGHTS
+    WEIGHTS,
+    /** The clip on the timeline. */
+    TIMELINE
 }
