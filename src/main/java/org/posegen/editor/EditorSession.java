@@ -388,6 +388,11 @@ public final class EditorSession implements AutoCloseable {
         }
     }
 
+    /** Leaves a notice for the user about the change being made (shown after it). */
+    void notice(String n) {
+        notice = n;
+    }
+
     /**
      * A message for the user about the last change, then null until the next one: whether painted
      * weights went out of use or came back (undo). The editor shows it after each {@link Change#DOCUMENT}.
@@ -455,7 +460,7 @@ public final class EditorSession implements AutoCloseable {
     /** Rewrites what is drawn for the current state; does not allocate. */
     private void writeDisplay() {
         FitDrag f = gestures.fitDrag();
-        RotateDrag r = gestures.rotateDrag();
+        PoseDrag r = gestures.poseDrag();
         if (f != null) {
             display.showDrag(f.work(), joints, doc.mesh());
         } else if (mode == Mode.FIT) {

@@ -4,13 +4,15 @@ import org.posegen.editor.document.Document;
 import org.posegen.editor.document.Mode;
 import org.posegen.editor.edit.DocumentEdit;
 import org.posegen.mesh.CanvasMesh;
+import org.posegen.skeleton.LocalPose;
 import org.posegen.skeleton.SkeletonData;
 import org.posegen.skinning.WeightBrush;
 import org.posegen.skinning.Weights;
 
 /**
  * The session's gestures, at most one drag at a time: a fitting drag ({@link FitDrag}), a rotation
- * drag ({@link RotateDrag}) or a brush stroke ({@link PaintStroke}). Each shows its work live
+ * drag ({@link RotateDrag}), a limb dragged by inverse kinematics ({@link IkDrag}) or a brush stroke
+ * ({@link PaintStroke}). Each shows its work live
  * through the session's {@link Display} and ends in exactly one edit, or none when it changed
  * nothing. Reached through {@link EditorSession#gestures()}; confined to the editor's thread.
  */
@@ -18,6 +20,7 @@ public final class Gestures {
     private final EditorSession session;
     private FitDrag fitDrag;
     private RotateDrag rotateDrag;
+    private IkDrag ikDrag;
     private PaintStroke stroke;
     private WeightBrush brush;
     private CanvasMesh brushMesh;
@@ -32,19 +35,20 @@ public final class Gestures {
         return fitDrag;
     }
 
-    /** The rotation drag under way, or null. */
-    RotateDrag rotateDrag() {
-        return rotateDrag;
+    /** The drag posing the character under way (rotation or IK), or null. */
+    PoseDrag poseDrag() {
+        return rotateDrag != null ? rotateDrag : ikDrag;
     }
 
-    /** True while a drag (fitting or rotating) is under way. */
+    /** True while a drag (fitting, rotating or IK) is under way. */
     public boolean inGesture() {
-        return fitDrag != null || rotateDrag != null;
+        return fitDrag != null || rotateDrag != null || ikDrag != null;
     }
 
     private void requireNone() {
         if (inGesture()) {
-            throw new IllegalStateException("a " + (fitDrag != null ? "fitting" : "rotation") + " drag is under way");
+            throw new IllegalStateException("a " + (fitDrag != null ? "fitting" : rotateDrag != null ? "rotation" : "IK")
+                    + " drag is under way");
         }
     }
 
@@ -93,8 +97,9 @@ public final class Gestures {
         requireNone();
         session.batch(() -> {
             session.setMode(Mode.POSE);
+            LocalPose start = session.posing().shownPose(); // the playhead's pose, when it is shown
             session.endPreview();
-            rotateDrag = new RotateDrag(session.pose(), bone);
+            rotateDrag = new RotateDrag(start, bone);
             session.selectBone(bone);
         });
     }
@@ -118,6 +123,34 @@ public final class Gestures {
         return rotateDrag != null ? rotateDrag.radians() : 0;
     }
 
+    // ------------------------------------------------------------------ inverse kinematics
+
+    /**
+     * Starts dragging the end of a bone (pose mode) from the pose shown: the bone and its parent
+     * ({@code chain} 2), or a longer chain, follow.
+     */
+    public IkDrag beginIk(int bone, int chain) {
+        session.checkBone(bone);
+        requireNone();
+        session.batch(() -> {
+            session.setMode(Mode.POSE);
+            LocalPose start = session.posing().shownPose();
+            session.endPreview();
+            ikDrag = new IkDrag(session.rig(), start, bone, chain);
+            session.selectBone(bone);
+        });
+        return ikDrag;
+    }
+
+    /** Places the end of the IK drag's bone at (x, y) picture pixels, as near as its chain reaches. */
+    public void reachTo(double x, double y) {
+        if (ikDrag == null) {
+            throw new IllegalStateException("no IK drag is under way");
+        }
+        ikDrag.reachTo(x, y);
+        session.redraw();
+    }
+
     // ------------------------------------------------------------------ ending a drag
 
     /** Ends the drag: its one edit, if it changed anything. */
@@ -125,14 +158,17 @@ public final class Gestures {
         session.batch(() -> {
             FitDrag f = fitDrag;
             RotateDrag r = rotateDrag;
+            IkDrag k = ikDrag;
             fitDrag = null;
             rotateDrag = null;
+            ikDrag = null;
             Document doc = session.document();
             DocumentEdit e = null;
             try {
-                e = f != null ? f.finish(doc, session.joints(), session.rigState()) : r != null ? r.finish(doc) : null;
+                e = f != null ? f.finish(doc, session.joints(), session.rigState()) : r != null ? r.finish(doc)
+                        : k != null ? k.finish(doc) : null;
             } finally {
-                if (e == null && (f != null || r != null)) {
+                if (e == null && (f != null || r != null || k != null)) {
                     session.redraw(); // ended where it began (or failed): show the document again
                 }
             }
@@ -147,6 +183,7 @@ public final class Gestures {
         if (inGesture()) {
             fitDrag = null;
             rotateDrag = null;
+            ikDrag = null;
             session.redraw();
         }
     }

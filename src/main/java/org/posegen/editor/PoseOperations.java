@@ -5,15 +5,18 @@ import org.posegen.editor.edit.DocumentEdit;
 import org.posegen.editor.edit.PoseEdit;
 import org.posegen.editor.edit.RotateBoneEdit;
 import org.posegen.math.Angles;
+import java.util.List;
+
 import org.posegen.skeleton.LocalPose;
+import org.posegen.skeleton.Mirror;
 import org.posegen.skeleton.Pose;
 import org.posegen.skeleton.Skeleton;
 import org.posegen.skeleton.SkeletonException;
 
 /**
  * The pose operations of a session, each one edit shown in pose mode: a bone turned by an angle or
- * to an angle, a stored pose loaded, any pose set, the rest pose restored. Reached through
- * {@link EditorSession#posing()}.
+ * to an angle, a stored pose loaded, the pose mirrored, any pose set, the rest pose restored.
+ * Reached through {@link EditorSession#posing()}.
  */
 public final class PoseOperations {
     private final EditorSession session;
@@ -50,12 +53,39 @@ public final class PoseOperations {
     }
 
     /**
-     * Puts the skeleton into a stored pose (applied to the rest pose) as one edit.
+     * Puts the skeleton into a stored pose (applied to the rest pose, then its IK targets) as one
+     * edit. A pose naming bones the rig lacks applies to the bones it has; the session's notice
+     * names the others.
      *
-     * @throws SkeletonException when the pose names a bone the rig does not have
+     * @return the bones the pose names that the rig lacks (empty when it fits)
+     * @throws SkeletonException when an IK target's chain is longer than the rig allows
      */
-    public void loadPose(Pose stored) {
-        setPose(LocalPose.of(doc().rig(), stored), "Load pose " + stored.name());
+    public List<String> loadPose(Pose stored) {
+        List<String> missing = stored.unknownBones(doc().rig());
+        Skeleton s = new Skeleton(doc().rig());
+        stored.restrictedTo(doc().rig()).applyTo(s);
+        if (!missing.isEmpty()) { // before the edit: the notice is taken when the edit is heard of
+            session.notice("Pose " + stored.name() + " applied to the bones this skeleton has; it also names "
+                    + Pose.listed(missing) + ", which the skeleton lacks");
+        }
+        setPose(LocalPose.capture(s), "Load pose " + stored.name());
+        return missing;
+    }
+
+    /** Mirrors the pose shown about the vertical (left and right swapped) as one edit. */
+    public void mirrorPose() {
+        Skeleton s = new Skeleton(doc().rig());
+        shownPose().applyTo(s);
+        Mirror.apply(s);
+        setPose(LocalPose.capture(s), "Mirror pose");
+    }
+
+    /**
+     * The pose shown now: a preview's (the playhead's pose on the timeline) while one is shown,
+     * else the document's. What a new key, a mirror or a drag starts from.
+     */
+    public LocalPose shownPose() {
+        return session.isPreviewing() ? LocalPose.of(session.display().previewRotations()) : doc().pose();
     }
 
     /** Puts the skeleton into {@code p} (local rotations for this rig) as one edit named {@code label}. */

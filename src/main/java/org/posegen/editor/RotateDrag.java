@@ -10,7 +10,7 @@ import org.posegen.skeleton.LocalPose;
  * {@link #rotations()}, the document keeps its pose until {@link #finish} returns the one edit.
  * Allocation free while dragging.
  */
-public final class RotateDrag {
+public final class RotateDrag implements PoseDrag {
     private final int bone;
     private final double[] rotations;
     private double radians;
@@ -40,6 +40,7 @@ public final class RotateDrag {
     }
 
     /** The pose as turned now, local rotations by bone; the live array, do not modify. */
+    @Override
     public double[] rotations() {
         return rotations;
     }

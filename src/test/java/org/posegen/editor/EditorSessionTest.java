@@ -143,11 +143,13 @@ class EditorSessionTest {
     }
 
     @Test
-    void aPoseNamingAnUnknownBoneIsRefusedWithoutChange() {
-        Pose bad = new Pose("bad", Map.of("tail", 10.0));
-        SkeletonException e = assertThrows(SkeletonException.class, () -> model.posing().loadPose(bad));
-        assertTrue(e.getMessage().contains("tail"), e.getMessage());
-        assertFalse(model.canUndo());
+    void aPoseNamingAnUnknownBoneAppliesToTheBonesTheRigHas() {
+        Pose odd = new Pose("odd", Map.of("tail", 10.0, "head", 70.0));
+        model.posing().loadPose(odd);
+        assertEquals(70, deg(model.display().angle(bone("head"))), 1e-6);
+        String n = model.takeNotice();
+        assertTrue(n != null && n.contains("tail"), n);
+        assertEquals("Undo Load pose odd", model.undoName());
     }
 
     @Test

@@ -193,4 +193,33 @@ class ToolsTest {
         String h = b.hint(context);
         assertTrue(h.contains("binding the picture") && !h.contains("Auto skinning"), h);
     }
+
+    @Test
+    void theIkToolPutsTheForearmsEndAtThePointerTurningTwoBonesInOneEdit() {
+        int upper = model.rig().indexOf("upper_arm_r"), lower = model.rig().indexOf("lower_arm_r");
+        int hand = model.rig().indexOf("hand_r");
+        float[] s = model.display().segments();
+        double handAngle = model.display().angle(hand) - model.display().angle(lower);
+        IkTool t = new IkTool();
+        // press on the forearm near its end (340, 155), drag so that the end goes to (300, 90)
+        t.pressed(context, at(335, 154.5));
+        t.dragged(context, at(320, 120));
+        t.dragged(context, at(295, 89.5));
+        t.released(context, at(295, 89.5));
+        s = model.display().segments();
+        assertEquals(300, s[4 * lower + 2], 0.5, "the forearm's end follows the pointer, keeping the grab offset");
+        assertEquals(90, s[4 * lower + 3], 0.5);
+        assertEquals(240, s[4 * upper], 1e-3, "the shoulder stays");
+        assertEquals(handAngle, model.display().angle(hand) - model.display().angle(lower), 1e-5, "the hand rides along (float segments)");
+        assertEquals("Undo Reach with lower_arm_r (IK, 2 bones)", model.undoName());
+        model.undo();
+        assertFalse(model.canUndo(), "the whole drag was one edit");
+
+        // Shift turns three bones: the shoulder too
+        t.pressed(context, new Pointer(camera.toScreenX(335), camera.toScreenY(154.5), true, false, false));
+        t.dragged(context, at(300, 60));
+        t.released(context, at(300, 60));
+        assertEquals("Undo Reach with lower_arm_r (IK, 3 bones)", model.undoName());
+        assertTrue(Math.abs(model.pose().rotation(model.rig().indexOf("shoulder_r"))) > 1e-6, "the shoulder turned");
+    }
 }
