@@ -3,6 +3,7 @@ package org.posegen.editor;
 import java.awt.image.BufferedImage;
 import java.nio.file.Path;
 
+import org.posegen.animation.Timeline;
 import org.posegen.editor.document.Document;
 import org.posegen.editor.document.DocumentState;
 import org.posegen.editor.document.Mode;
@@ -52,6 +53,7 @@ public final class DocumentLoader {
             if (o.painted() != null) {
                 session.follow(doc.change(() -> doc.setPainted(doc.weightKey(), o.painted())));
             }
+            session.follow(doc.change(() -> doc.setTimeline(o.clip())));
         });
     }
 
@@ -61,8 +63,8 @@ public final class DocumentLoader {
         session.saved(file);
     }
 
-    /** A project read from its file: the document, and the painted weights it holds, or null. */
-    public record Opened(DocumentState state, Weights painted) {
+    /** A project read from its file: the document, the painted weights it holds (or null) and its clip. */
+    public record Opened(DocumentState state, Weights painted, Timeline clip) {
     }
 
     /**
@@ -111,7 +113,8 @@ public final class DocumentLoader {
         }
         LocalPose pose = PoseIO.localPose(file, p.rig(), p.pose());
         Weights w = p.weights() == null ? null : WeightsIO.fromJson(file, p.weights(), p.rig(), m);
-        return new Opened(new DocumentState(img, p.picture(), m, p.rig(), p.settings(), pose), w);
+        Timeline clip = p.clip() != null ? p.clip() : Timeline.empty(null);
+        return new Opened(new DocumentState(img, p.picture(), m, p.rig(), p.settings(), pose), w, clip);
     }
 
     /**
@@ -128,7 +131,7 @@ public final class DocumentLoader {
         String name = file.getFileName() == null ? "pose" : file.getFileName().toString().replaceFirst("\\.posegen$", "");
         SkeletonData rig = doc.rig();
         ProjectIO.write(file, new ProjectIO.Project(doc.picturePath(), rig, doc.settings(), doc.pose().toPose(name, rig),
-                painted == null ? null : WeightsIO.toJson(painted, rig, doc.mesh())));
+                painted == null ? null : WeightsIO.toJson(painted, rig, doc.mesh()), doc.timeline()));
     }
 
     /** The picture's opaque box, or the whole picture when it has none. */

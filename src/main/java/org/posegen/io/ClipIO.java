@@ -15,6 +15,7 @@ import org.posegen.animation.ClipException;
 import org.posegen.animation.ClipKey;
 import org.posegen.animation.Ease;
 import org.posegen.animation.ResolvedClip;
+import org.posegen.animation.Timeline;
 import org.posegen.skeleton.IkTarget;
 import org.posegen.skeleton.Pose;
 import org.posegen.skeleton.SkeletonData;
@@ -50,6 +51,32 @@ public final class ClipIO {
 
     /** Validates a clip given as a JSON tree. */
     public static Clip parse(Path file, JsonNode root, List<Path> poseFolders) {
+        Parsed t = fields(file, root, poseFolders);
+        try {
+            return new Clip(t.name(), t.fps(), t.loop(), t.keys());
+        } catch (ClipException e) {
+            throw new InputException(file, e.getMessage(), e);
+        }
+    }
+
+    /**
+     * Validates a clip as the editor holds it (a project's {@code "clip"}): as a clip file, but it
+     * may have no keys and its first key need not be at time 0.
+     */
+    public static Timeline parseTimeline(Path file, JsonNode root, List<Path> poseFolders) {
+        Parsed t = fields(file, root, poseFolders);
+        try {
+            return new Timeline(t.name(), t.fps(), t.loop(), t.keys());
+        } catch (ClipException e) {
+            throw new InputException(file, e.getMessage(), e);
+        }
+    }
+
+    /** A clip's fields as read, each checked, before the keys are checked together. */
+    private record Parsed(String name, double fps, boolean loop, List<ClipKey> keys) {
+    }
+
+    private static Parsed fields(Path file, JsonNode root, List<Path> poseFolders) {
         if (!root.isObject()) {
             throw new InputException(file, "a clip must be a JSON object with \"fps\", \"loop\" and \"keys\"");
         }
@@ -88,11 +115,7 @@ public final class ClipIO {
         for (JsonNode k : keysNode) {
             keys.add(key(file, k, i++, poseFolders, poses));
         }
-        try {
-            return new Clip(name, fps, loop, keys);
-        } catch (ClipException e) {
-            throw new InputException(file, e.getMessage(), e);
-        }
+        return new Parsed(name, fps, loop, keys);
     }
 
     private static ClipKey key(Path file, JsonNode k, int index, List<Path> poseFolders, Map<String, Pose> poses) {
@@ -243,12 +266,28 @@ public final class ClipIO {
 
     /** The clip as a JSON tree (keys keep their pose names and their own angles and targets). */
     public static ObjectNode toJson(Clip clip) {
+        return toJson(clip.name(), clip.fps(), clip.loop(), clip.keys());
+    }
+
+    /**
+     * A timeline as a JSON tree in the clip file format, each key self-contained (its whole pose as
+     * inline angles and targets, no stored pose names), as a project holds it.
+     */
+    public static ObjectNode toJson(Timeline t) {
+        List<ClipKey> inline = new ArrayList<>();
+        for (ClipKey k : t.keys()) {
+            inline.add(ClipKey.of(k.time(), null, null, k.pose().anglesDegrees(), k.pose().targets(), k.mirror(), k.ease()));
+        }
+        return toJson(t.name(), t.fps(), t.loop(), inline);
+    }
+
+    private static ObjectNode toJson(String name, double fps, boolean loop, List<ClipKey> clipKeys) {
         ObjectNode root = Json.MAPPER.createObjectNode();
-        root.put("name", clip.name());
-        root.put("fps", clip.fps());
-        root.put("loop", clip.loop());
+        root.put("name", name);
+        root.put("fps", fps);
+        root.put("loop", loop);
         ArrayNode keys = root.putArray("keys");
-        for (ClipKey k : clip.keys()) {
+        for (ClipKey k : clipKeys) {
             ObjectNode o = keys.addObject();
             o.put("time", k.time());
             if (k.poseName() != null) {

@@ -5,6 +5,7 @@ import java.util.List;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
+import org.posegen.animation.Timeline;
 import org.posegen.mesh.CanvasBuilder;
 import org.posegen.skeleton.Pose;
 import org.posegen.skeleton.SkeletonData;
@@ -16,7 +17,8 @@ import org.posegen.skinning.SkinningMethod;
 /**
  * The project file, {@code NAME.posegen}: JSON holding the picture's path relative to the project
  * file's folder, the rig (in the rig file format), the skinning settings and the current pose (in
- * the pose file format, absolute angles in degrees).
+ * the pose file format, absolute angles in degrees) and the clip on the timeline (in the clip file
+ * format, every key's pose inline; it may have no keys).
  * <pre>{
  *   "posegen": 1,
  *   "picture": "hero.png",
@@ -26,24 +28,29 @@ import org.posegen.skinning.SkinningMethod;
  *   "weights": {"encoding": "sparse-f32-deflate-base64", ...}
  * }</pre>
  * {@code sigma} is null when the rig's default is used; {@code skinning.blend} ({@code linear} or
- * {@code rigid}) is written only when rigid; {@code weights} only when they were painted by hand.
+ * {@code rigid}) is written only when rigid; {@code weights} only when they were painted by hand; {@code clip} only when the timeline has keys or
+ * another rate or loop than a new clip's (projects without it open with a new, empty clip).
  */
 public final class ProjectIO {
     /** The file name extension, without the dot. */
     public static final String EXTENSION = "posegen";
     /** The format version this code writes and reads. */
     public static final int VERSION = 1;
-    private static final List<String> FIELDS = List.of("posegen", "picture", "rig", "skinning", "pose", "weights");
+    private static final List<String> FIELDS = List.of("posegen", "picture", "rig", "skinning", "pose", "weights", "clip");
     private static final List<String> SKINNING_FIELDS = List.of("method", "sigma", "cell", "trim", "blend");
 
     /**
      * A project's content; {@code picture} is absolute (resolved against the project's folder);
      * {@code weights} is a painted weight map in the {@code WeightsIO} form, or null when the
-     * weights follow from the skinning settings.
+     * weights follow from the skinning settings; {@code clip} is the timeline, or null for a new empty one.
      */
-    public record Project(Path picture, SkeletonData rig, BindSettings settings, Pose pose, JsonNode weights) {
+    public record Project(Path picture, SkeletonData rig, BindSettings settings, Pose pose, JsonNode weights, Timeline clip) {
+        public Project(Path picture, SkeletonData rig, BindSettings settings, Pose pose, JsonNode weights) {
+            this(picture, rig, settings, pose, weights, null);
+        }
+
         public Project(Path picture, SkeletonData rig, BindSettings settings, Pose pose) {
-            this(picture, rig, settings, pose, null);
+            this(picture, rig, settings, pose, null, null);
         }
     }
 
@@ -87,7 +94,9 @@ public final class ProjectIO {
         if (weights != null && !weights.isObject()) {
             throw new InputException(file, "\"weights\" must be a painted weight map object, got " + weights.getNodeType());
         }
-        return new Project(picture, rig, settings, pose, weights);
+        JsonNode clipNode = root.get("clip");
+        Timeline clip = clipNode == null || clipNode.isNull() ? null : ClipIO.parseTimeline(file, clipNode, Home.poseFolders());
+        return new Project(picture, rig, settings, pose, weights, clip);
     }
 
     /** Writes a project file atomically; the picture path is stored relative to the file's folder. */
@@ -124,6 +133,10 @@ public final class ProjectIO {
         root.set("pose", PoseIO.toJson(p.pose()));
         if (p.weights() != null) {
             root.set("weights", p.weights());
+        }
+        Timeline c = p.clip();
+        if (c != null && (c.keyCount() > 0 || c.loop() || c.fps() != Timeline.DEFAULT_FPS || !c.name().equals(Timeline.DEFAULT_NAME))) {
+            root.set("clip", ClipIO.toJson(c));
         }
         return root;
     }
