@@ -36,6 +36,9 @@ final class ExportCommand implements Callable<Integer> {
     @Mixin
     CharacterOptions character;
 
+    @Mixin
+    PartsOption parts;
+
     @Option(names = "--format", required = true, paramLabel = "FORMAT", converter = FormatConverter.class,
             description = "gltf, glb, spine or dragonbones.")
     ExportFormat format;
@@ -103,7 +106,7 @@ final class ExportCommand implements Callable<Integer> {
         if (c.settings().blend() == BlendMode.RIGID) {
             System.err.println("posegen: note: engines blend bones linearly; the export keeps the weights, not --blend rigid");
         }
-        ExportJob job = new ExportJob(c, p == null ? null : p.name(), resolved, maxInfluences);
+        ExportJob job = new ExportJob(c, p == null ? null : p.name(), resolved, maxInfluences, parts.apply(c));
         List<Path> files = format.write(job, out);
         for (Path f : files) {
             System.out.println("wrote " + f);

@@ -10,7 +10,6 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.posegen.animation.Ease;
 import org.posegen.animation.ResolvedClip;
 import org.posegen.io.AtomicFiles;
-import org.posegen.mesh.CanvasMesh;
 import org.posegen.scene.RiggedCharacter;
 import org.posegen.skeleton.SkeletonData;
 
@@ -19,7 +18,8 @@ import org.posegen.skeleton.SkeletonData;
  * OUT_ske.json (one armature), OUT_tex.json (texture atlas, one SubTexture: the whole picture) and
  * OUT_tex.png. Coordinates are picture pixels with y down, so a positive rotation turns clockwise on
  * screen; bones parent-first with their transform relative to the parent (skX = skY = rotation in
- * degrees); one slot per draw-order group ({@link SlotPlan}) with one weighted mesh display
+ * degrees); one slot per draw-order group, or per body part with parts ({@link SlotPlan}), with one
+ * weighted mesh display of the {@link ExportMesh}
  * (slotPose the identity, so vertices are armature pixels; bonePose each bone's setup matrix).
  * Animations: one per clip, a rotateFrame timeline per bone turning, durations in frames at the
  * clip's frame rate, {@code tweenEasing} 0 (linear), a {@code curve}, or neither (hold) per frame.
@@ -35,25 +35,24 @@ public final class DragonBonesExporter {
         List<Path> files = ExportFormat.DRAGONBONES.files(out);
         Path png = files.get(0), tex = files.get(1);
         String stem = png.getFileName().toString().replaceAll("_tex\\.png$", "");
-        RiggedCharacter c = job.character();
-        int w = c.picture().getWidth(), h = c.picture().getHeight();
+        ExportMesh mesh = ExportMesh.of(job);
+        int w = mesh.texture().getWidth(), h = mesh.texture().getHeight();
         ObjectNode atlas = JsonNodeFactory.instance.objectNode();
         atlas.put("name", stem);
         atlas.put("imagePath", png.getFileName().toString());
         atlas.put("width", w);
         atlas.put("height", h);
         atlas.putArray("SubTexture").addObject().put("name", stem).put("x", 0).put("y", 0).put("width", w).put("height", h);
-        AtomicFiles.write(png, ExportTexture.png(c));
+        AtomicFiles.write(png, ExportTexture.png(mesh));
         AtomicFiles.write(tex, SpineExporter.compact(atlas));
-        AtomicFiles.write(out, SpineExporter.compact(skeleton(job, stem)));
+        AtomicFiles.write(out, SpineExporter.compact(skeleton(job, mesh, stem)));
         return List.of(png, tex, out);
     }
 
-    /** The skeleton JSON; {@code texture} names the SubTexture every display draws. */
-    static ObjectNode skeleton(ExportJob job, String texture) {
+    /** The skeleton JSON of {@code mesh}; {@code texture} names the SubTexture (the whole page) every display draws. */
+    static ObjectNode skeleton(ExportJob job, ExportMesh mesh, String texture) {
         RiggedCharacter c = job.character();
         SkeletonData rig = c.rig();
-        CanvasMesh mesh = c.mesh();
         int nb = rig.boneCount();
         JsonNodeFactory f = JsonNodeFactory.instance;
         int frameRate = frameRate(job.clips());
@@ -67,13 +66,8 @@ public final class DragonBonesExporter {
         arm.put("type", "Armature");
         arm.put("frameRate", frameRate);
         float[] rest = mesh.restPositions();
-        double minX = Double.MAX_VALUE, minY = Double.MAX_VALUE, maxX = -Double.MAX_VALUE, maxY = -Double.MAX_VALUE;
-        for (int v = 0; v < mesh.vertexCount(); v++) {
-            minX = Math.min(minX, rest[2 * v]);
-            maxX = Math.max(maxX, rest[2 * v]);
-            minY = Math.min(minY, rest[2 * v + 1]);
-            maxY = Math.max(maxY, rest[2 * v + 1]);
-        }
+        double[] box = ExportMesh.box(rest);
+        double minX = box[0], minY = box[1], maxX = box[2], maxY = box[3];
         arm.putObject("aabb").put("x", r(minX, 2)).put("y", r(minY, 2)).put("width", r(maxX - minX, 2)).put("height", r(maxY - minY, 2));
 
         BoneFrames setup = BoneFrames.rest(rig);
@@ -93,10 +87,10 @@ public final class DragonBonesExporter {
                     .put("skX", deg).put("skY", deg);
         }
 
-        List<SlotPlan.Slot> slots = SlotPlan.of(c);
+        List<SlotPlan.Slot> slots = mesh.slots();
         ArrayNode slotArray = arm.putArray("slot");
         ArrayNode skinSlots = f.arrayNode();
-        InfluenceTable inf = InfluenceTable.of(c.weights(), job.maxInfluences());
+        InfluenceTable inf = InfluenceTable.of(mesh.weights(), job.maxInfluences());
         float[] uvs = mesh.uvs();
         for (SlotPlan.Slot s : slots) {
             slotArray.addObject().put("name", s.name()).put("parent", rig.bone(s.bone()).name()).put("displayIndex", 0);
@@ -105,8 +99,8 @@ public final class DragonBonesExporter {
             d.put("name", texture); // the SubTexture it draws (runtimes look a texture up by the display's path or name)
             d.put("type", "mesh");
             d.put("path", texture);
-            d.put("width", c.picture().getWidth());
-            d.put("height", c.picture().getHeight());
+            d.put("width", mesh.texture().getWidth());
+            d.put("height", mesh.texture().getHeight());
             ArrayNode vert = d.putArray("vertices"), u = d.putArray("uvs"), tri = d.putArray("triangles"), wts = d.putArray("weights");
             boolean[] used = new boolean[nb];
             for (int cv : part.vertices()) {

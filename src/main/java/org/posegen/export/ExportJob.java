@@ -3,6 +3,7 @@ package org.posegen.export;
 import java.util.List;
 
 import org.posegen.animation.ResolvedClip;
+import org.posegen.parts.PartedCharacter;
 import org.posegen.scene.RiggedCharacter;
 
 /**
@@ -14,8 +15,11 @@ import org.posegen.scene.RiggedCharacter;
  * @param poseName      the current pose's name (null or "rest" when it is the rest pose)
  * @param clips         the clips to export as animations, in order, each resolved on the character's rig
  * @param maxInfluences bone influences kept per vertex (1..{@value InfluenceTable#MAX_SLOTS})
+ * @param parts         the character cut into parts (each exported as its own mesh, slot and texture region), or
+ *                      null for the one canvas
  */
-public record ExportJob(RiggedCharacter character, String poseName, List<ResolvedClip> clips, int maxInfluences) {
+public record ExportJob(RiggedCharacter character, String poseName, List<ResolvedClip> clips, int maxInfluences,
+                        PartedCharacter parts) {
     /** The glTF limit for one attribute set and the usual engine default. */
     public static final int DEFAULT_INFLUENCES = 4;
 
@@ -24,6 +28,14 @@ public record ExportJob(RiggedCharacter character, String poseName, List<Resolve
         if (maxInfluences < 1 || maxInfluences > InfluenceTable.MAX_SLOTS) {
             throw new IllegalArgumentException("--max-influences must be 1 to " + InfluenceTable.MAX_SLOTS + ", got " + maxInfluences);
         }
+        if (parts != null && parts.character() != character) {
+            throw new IllegalArgumentException("the parts are of another character");
+        }
+    }
+
+    /** A job without parts: the one canvas. */
+    public ExportJob(RiggedCharacter character, String poseName, List<ResolvedClip> clips, int maxInfluences) {
+        this(character, poseName, clips, maxInfluences, null);
     }
 
     /** The name of the exported character: the rig's name. */

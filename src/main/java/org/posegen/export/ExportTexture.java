@@ -6,12 +6,10 @@ import java.io.IOException;
 
 import javax.imageio.ImageIO;
 
-import org.posegen.scene.RiggedCharacter;
-
 /**
  * The picture as the exports' texture (glTF image, Spine atlas page, DragonBones texture): a PNG with
  * the picture's own alpha, whose fully transparent pixels near the character take the colour of their
- * opaque neighbours. Engines filter straight-alpha textures, so a transparent black border would
+ * opaque neighbours (with parts, each part's region of the {@link PartAtlas} is bled the same way). Engines filter straight-alpha textures, so a transparent black border would
  * darken every anti-aliased edge; Posegen's own renderer avoids that with premultiplied alpha.
  */
 public final class ExportTexture {
@@ -21,11 +19,15 @@ public final class ExportTexture {
     private ExportTexture() {
     }
 
-    /** The texture PNG of a character's picture. */
-    public static byte[] png(RiggedCharacter c) {
+    /** The texture PNG of an export mesh: the picture bled, or the parts' atlas (already bled). */
+    static byte[] png(ExportMesh mesh) {
+        return png(mesh.parted() ? mesh.texture() : bled(mesh.texture()));
+    }
+
+    private static byte[] png(BufferedImage texture) {
         try {
             ByteArrayOutputStream out = new ByteArrayOutputStream();
-            if (!ImageIO.write(bled(c.picture()), "png", out)) {
+            if (!ImageIO.write(texture, "png", out)) {
                 throw new IllegalStateException("no PNG writer available");
             }
             return out.toByteArray();

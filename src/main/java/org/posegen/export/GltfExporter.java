@@ -13,16 +13,16 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.posegen.animation.ResolvedClip;
 import org.posegen.io.AtomicFiles;
 import org.posegen.io.Json;
-import org.posegen.mesh.CanvasMesh;
 import org.posegen.scene.RiggedCharacter;
 import org.posegen.skeleton.SkeletonData;
 
 /**
- * glTF 2.0 export: one skinned, indexed triangle mesh of the canvas textured with the picture (unlit,
- * alpha-blended, double-sided), one node per bone parented as the rig, a skin over the bone nodes in
+ * glTF 2.0 export: one skinned, indexed triangle mesh (the {@link ExportMesh}: the canvas over the
+ * picture, or every body part's mesh over the parts' atlas) (unlit, alpha-blended, double-sided), one node per bone parented as the rig, a skin over the bone nodes in
  * rig order, and one animation per clip (a rotation channel per moving bone, sampled at the clip's
  * frame rate). 1 glTF unit = 100 picture pixels, x right, y up, z = 0. Triangles are indexed in
- * Posegen's draw order, so a renderer drawing in index order puts the same parts in front.
+ * Posegen's draw order (with parts: part after part, back to front), so a renderer drawing in index
+ * order puts the same parts in front.
  */
 public final class GltfExporter {
     /** glTF units per picture pixel. */
@@ -77,7 +77,7 @@ public final class GltfExporter {
     static Asset build(ExportJob job, boolean embedImage, String binUri, String pngUri) {
         RiggedCharacter c = job.character();
         SkeletonData rig = c.rig();
-        CanvasMesh mesh = c.mesh();
+        ExportMesh mesh = ExportMesh.of(job);
         int nb = rig.boneCount(), nv = mesh.vertexCount();
         JsonNodeFactory f = JsonNodeFactory.instance;
         ObjectNode root = f.objectNode();
@@ -96,7 +96,7 @@ public final class GltfExporter {
         ObjectNode attributes = f.objectNode();
         attributes.put("POSITION", buf.floats(pos, "VEC3", GltfBuffers.ARRAY_BUFFER, true));
         attributes.put("TEXCOORD_0", buf.floats(mesh.uvs().clone(), "VEC2", GltfBuffers.ARRAY_BUFFER, false));
-        InfluenceTable inf = InfluenceTable.of(c.weights(), job.maxInfluences());
+        InfluenceTable inf = InfluenceTable.of(mesh.weights(), job.maxInfluences());
         int sets = (inf.slots() + 3) / 4;
         for (int s = 0; s < sets; s++) {
             int[] joints = new int[4 * nv];
@@ -114,7 +114,7 @@ public final class GltfExporter {
             attributes.put("WEIGHTS_" + s, buf.floats(weights, "VEC4", GltfBuffers.ARRAY_BUFFER, false));
         }
         int[] tris = mesh.triangles();
-        int[] order = c.triangleOrder();
+        int[] order = mesh.triangleOrder();
         int[] indices = new int[3 * order.length];
         for (int i = 0; i < order.length; i++) {
             System.arraycopy(tris, 3 * order[i], indices, 3 * i, 3);
@@ -142,7 +142,7 @@ public final class GltfExporter {
         root.putArray("samplers").addObject().put("magFilter", 9729).put("minFilter", 9729)
                 .put("wrapS", 33071).put("wrapT", 33071);
         root.putArray("textures").addObject().put("sampler", 0).put("source", 0);
-        byte[] png = ExportTexture.png(c);
+        byte[] png = ExportTexture.png(mesh);
         ObjectNode image = root.putArray("images").addObject();
         if (embedImage) {
             image.put("bufferView", buf.view(png, 0));

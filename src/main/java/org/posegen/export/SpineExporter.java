@@ -13,17 +13,16 @@ import org.posegen.animation.Ease;
 import org.posegen.animation.ResolvedClip;
 import org.posegen.io.AtomicFiles;
 import org.posegen.io.Json;
-import org.posegen.mesh.CanvasMesh;
 import org.posegen.scene.RiggedCharacter;
 import org.posegen.skeleton.SkeletonData;
 
 /**
  * Spine 4.2 JSON export (public format pages spine-json-format and spine-atlas-format): OUT.json,
- * OUT.atlas (libGDX text atlas, one page OUT.png with one region, the whole picture) and OUT.png.
+ * OUT.atlas (libGDX text atlas, one page OUT.png with one region, the whole picture or the parts' atlas) and OUT.png.
  * Bones parent-first with x, y, rotation relative to the parent (y up, degrees counter-clockwise) and
- * their length; one slot per draw-order group ({@link SlotPlan}), back to front, each with one
- * weighted mesh attachment in the default skin; one animation per clip with rotate timelines. Spine
- * world coordinates are picture pixels with y negated (x_spine = x_px, y_spine = -y_px).
+ * their length; one slot per draw-order group, or per body part with parts ({@link SlotPlan}), back
+ * to front, each with one weighted mesh attachment of the {@link ExportMesh} in the default skin; one
+ * animation per clip with rotate timelines. Spine world coordinates are picture pixels with y negated (x_spine = x_px, y_spine = -y_px).
  */
 public final class SpineExporter {
     /** The format version written; Spine runtimes refuse data of another major.minor. */
@@ -36,10 +35,10 @@ public final class SpineExporter {
     public static List<Path> write(ExportJob job, Path out) {
         String base = ExportFiles.baseName(out);
         Path atlas = out.resolveSibling(base + ".atlas"), png = out.resolveSibling(base + ".png");
-        RiggedCharacter c = job.character();
-        ObjectNode json = skeleton(job, base);
-        AtomicFiles.write(png, ExportTexture.png(c));
-        AtomicFiles.write(atlas, atlas(png.getFileName().toString(), base, c.picture().getWidth(), c.picture().getHeight())
+        ExportMesh mesh = ExportMesh.of(job);
+        ObjectNode json = skeleton(job, mesh, base);
+        AtomicFiles.write(png, ExportTexture.png(mesh));
+        AtomicFiles.write(atlas, atlas(png.getFileName().toString(), base, mesh.texture().getWidth(), mesh.texture().getHeight())
                 .getBytes(StandardCharsets.UTF_8));
         AtomicFiles.write(out, compact(json));
         return List.of(png, atlas, out);
@@ -51,22 +50,16 @@ public final class SpineExporter {
                 + region + "\nbounds:0,0," + w + "," + h + "\n";
     }
 
-    /** The skeleton JSON; {@code region} names the atlas region every attachment draws from. */
-    static ObjectNode skeleton(ExportJob job, String region) {
+    /** The skeleton JSON of {@code mesh}; {@code region} names the atlas region (the whole page) every attachment draws from. */
+    static ObjectNode skeleton(ExportJob job, ExportMesh mesh, String region) {
         RiggedCharacter c = job.character();
         SkeletonData rig = c.rig();
-        CanvasMesh mesh = c.mesh();
         int nb = rig.boneCount();
         JsonNodeFactory f = JsonNodeFactory.instance;
         ObjectNode root = f.objectNode();
         float[] rest = mesh.restPositions();
-        double minX = Double.MAX_VALUE, minY = Double.MAX_VALUE, maxX = -Double.MAX_VALUE, maxY = -Double.MAX_VALUE;
-        for (int v = 0; v < mesh.vertexCount(); v++) {
-            minX = Math.min(minX, rest[2 * v]);
-            maxX = Math.max(maxX, rest[2 * v]);
-            minY = Math.min(minY, -rest[2 * v + 1]);
-            maxY = Math.max(maxY, -rest[2 * v + 1]);
-        }
+        double[] box = ExportMesh.box(rest); // Spine's y is up: y_spine = -y_px
+        double minX = box[0], minY = -box[3], maxX = box[2], maxY = -box[1];
         ObjectNode sk = root.putObject("skeleton");
         sk.put("spine", VERSION);
         sk.put("x", round(minX, 2));
@@ -96,10 +89,10 @@ public final class SpineExporter {
             bone.put("rotation", round(Math.toDegrees(setup.localAngle(b)), 6));
         }
 
-        List<SlotPlan.Slot> slots = SlotPlan.of(c);
+        List<SlotPlan.Slot> slots = mesh.slots();
         ArrayNode slotArray = root.putArray("slots");
         ObjectNode attachments = f.objectNode();
-        InfluenceTable inf = InfluenceTable.of(c.weights(), job.maxInfluences());
+        InfluenceTable inf = InfluenceTable.of(mesh.weights(), job.maxInfluences());
         float[] uvs = mesh.uvs();
         for (SlotPlan.Slot s : slots) {
             slotArray.addObject().put("name", s.name()).put("bone", rig.bone(s.bone()).name()).put("attachment", s.name());
@@ -127,8 +120,8 @@ public final class SpineExporter {
                 tri.add(i);
             }
             m.put("hull", part.hull());
-            m.put("width", c.picture().getWidth());
-            m.put("height", c.picture().getHeight());
+            m.put("width", mesh.texture().getWidth());
+            m.put("height", mesh.texture().getHeight());
         }
         ObjectNode skin = root.putArray("skins").addObject();
         skin.put("name", "default");

@@ -43,6 +43,25 @@ class ExportCommandTest {
     }
 
     @Test
+    void partsAutoPutsEachPartInItsOwnSlotAndNoneKeepsTheDrawOrderGroups() throws IOException {
+        cli.run(args("spine", dir.resolve("cut.json"), "--parts", "auto"));
+        assertEquals(0, cli.exit, cli.err);
+        var cut = org.posegen.io.Json.read(dir.resolve("cut.json")).get("slots");
+        cli.run(args("spine", dir.resolve("whole.json"), "--parts", "none"));
+        assertEquals(0, cli.exit, cli.err);
+        var whole = org.posegen.io.Json.read(dir.resolve("whole.json")).get("slots");
+        java.util.List<String> names = new java.util.ArrayList<>();
+        cut.forEach(n -> names.add(n.get("name").asText()));
+        assertTrue(names.contains("torso") && names.size() >= 10, "one slot per part: " + names);
+        java.util.List<String> groups = new java.util.ArrayList<>();
+        whole.forEach(n -> groups.add(n.get("name").asText()));
+        assertFalse(groups.contains("torso"), "without parts the slots are the bones' draw-order groups: " + groups);
+        cli.run(args("spine", dir.resolve("bad.json"), "--parts", "some"));
+        assertEquals(2, cli.exit);
+        assertTrue(cli.err.contains("expected auto or none"), cli.err);
+    }
+
+    @Test
     void glbIsOneFileAndTheExtensionIsAddedWhenMissing() throws IOException {
         cli.run(args("glb", dir.resolve("hero"), "--pose", "wave", "--max-influences", "8"));
         assertEquals(0, cli.exit, cli.err);

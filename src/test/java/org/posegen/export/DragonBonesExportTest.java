@@ -60,6 +60,35 @@ class DragonBonesExportTest {
     }
 
     @Test
+    void withPartsEachPartIsItsOwnSlotAndReproducesThePartsAtEveryFrame() throws Exception {
+        RiggedCharacter c = ExportFixtures.defaultCharacter();
+        ResolvedClip sway = ExportFixtures.clip("loop", c);
+        ExportJob job = ExportFixtures.partedJob(c, 8, sway);
+        ExportMesh mesh = ExportMesh.of(job);
+        Path out = dir.resolve("parts_ske.json");
+        DragonBonesExporter.write(job, out);
+        JsonNode arm = Json.read(out).get("armature").get(0);
+        assertEquals(mesh.slots().size(), arm.get("slot").size());
+        for (int i = 0; i < mesh.slots().size(); i++) {
+            assertEquals(mesh.slots().get(i).name(), arm.get("slot").get(i).get("name").asText(), "slot " + i + " in draw order");
+        }
+        JsonNode sub = Json.read(dir.resolve("parts_tex.json")).get("SubTexture").get(0);
+        var page = javax.imageio.ImageIO.read(dir.resolve("parts_tex.png").toFile());
+        assertEquals(page.getWidth(), sub.get("width").asInt());
+        assertEquals(page.getHeight(), sub.get("height").asInt());
+        DragonBonesFormula db = new DragonBonesFormula(Json.read(out));
+        double setup = SpineExportTest.maxError(db.meshVertices(db.global(null, 0)), mesh.uvs(), mesh.restPositions());
+        assertTrue(setup < 0.5, "setup within 0.5 px of the parts' rest meshes, got " + setup);
+        double worst = 0;
+        for (int f = 0; f < sway.clip().frameCount(); f++) {
+            double t = sway.clip().frameTime(f);
+            worst = Math.max(worst, SpineExportTest.maxError(db.meshVertices(db.global(sway.clip().name(), t)), mesh.uvs(),
+                    ExportFixtures.posegenAt(mesh, c, sway, t)));
+        }
+        assertTrue(worst < 0.5, "every frame within 0.5 px of Posegen's parts, worst " + worst);
+    }
+
+    @Test
     void aPoseWithoutClipsIsAOneFrameAnimation() throws Exception {
         RiggedCharacter c = ExportFixtures.defaultCharacter("wave");
         Path out = dir.resolve("wave_ske.json");

@@ -9,6 +9,7 @@ import org.posegen.io.ClipIO;
 import org.posegen.io.Home;
 import org.posegen.io.PictureIO;
 import org.posegen.io.PoseIO;
+import org.posegen.parts.PartedCharacter;
 import org.posegen.io.RigIO;
 import org.posegen.skinning.BindSettings;
 import org.posegen.scene.RiggedCharacter;
@@ -60,6 +61,18 @@ final class ExportFixtures {
 
     static ExportJob job(RiggedCharacter c, int influences) {
         return new ExportJob(c, null, List.of(), influences);
+    }
+
+    /** A job with the character cut into its automatic parts. */
+    static ExportJob partedJob(RiggedCharacter c, int influences, ResolvedClip... clips) {
+        return new ExportJob(c, null, List.of(clips), influences, PartedCharacter.of(c));
+    }
+
+    /** Posegen's own deformed vertices of an export mesh (parts or canvas) for the clip at time t. */
+    static float[] posegenAt(ExportMesh m, RiggedCharacter c, ResolvedClip rc, double t) {
+        c.setToRest();
+        c.setAngles(rc.sample(t));
+        return m.posedPositions();
     }
 
     /** Largest distance between two x y arrays, in their units. */

@@ -115,6 +115,41 @@ class GltfExportTest {
     }
 
     @Test
+    void withPartsTheMeshIsThePartsOverTheirAtlasInTheirDrawOrder() throws IOException {
+        RiggedCharacter c = ExportFixtures.defaultCharacter();
+        var mix = ExportFixtures.clip("mix", c);
+        ExportJob job = ExportFixtures.partedJob(c, 8, mix);
+        ExportMesh mesh = ExportMesh.of(job);
+        Path out = dir.resolve("parts.gltf");
+        GltfExporter.writeGltf(job, out);
+        GltfReadBack g = new GltfReadBack(out);
+        assertEquals(mesh.vertexCount(), g.vertexCount());
+        assertTrue(mesh.vertexCount() > c.mesh().vertexCount(), "vertices duplicated along the cuts");
+        double rest = ExportFixtures.maxDistance(g.skinnedPixels(), mesh.restPositions());
+        assertTrue(rest <= 0.01, "skinned at rest differs from the parts' rest meshes by " + rest + " px");
+        assertArrayEquals(mesh.uvs(), g.uvs());
+        var anim = g.model.getAnimationModels().get(0);
+        double worst = 0;
+        for (int f = 0; f < mix.clip().frameCount(); f += 3) {
+            double t = mix.clip().frameTime(f);
+            worst = Math.max(worst, ExportFixtures.maxDistance(g.skinnedPixels(anim, t), ExportFixtures.posegenAt(mesh, c, mix, t)));
+        }
+        assertTrue(worst <= 0.5, "every third frame within 0.5 px of Posegen's parts, worst " + worst);
+        // indices: part after part, back to front (the torso before the arm over it)
+        int[] idx = g.indices(), tris = mesh.triangles(), order = mesh.triangleOrder();
+        for (int i = 0; i < order.length; i++) {
+            for (int k = 0; k < 3; k++) {
+                assertEquals(tris[3 * order[i] + k], idx[3 * i + k]);
+            }
+        }
+        List<String> slots = mesh.slots().stream().map(SlotPlan.Slot::name).toList();
+        assertTrue(slots.indexOf("torso") < slots.indexOf("upper_arm_r"), "the torso behind the arm: " + slots);
+        var page = javax.imageio.ImageIO.read(dir.resolve("parts.png").toFile());
+        assertEquals(mesh.texture().getWidth(), page.getWidth());
+        assertEquals(mesh.texture().getHeight(), page.getHeight());
+    }
+
+    @Test
     void weightsAreTheLargestRenormalised() throws IOException {
         RiggedCharacter c = ExportFixtures.testBiped();
         InfluenceTable t = InfluenceTable.of(c.weights(), 4);

@@ -38,7 +38,9 @@ class GltfValidatorTest {
         files.add(last(GltfExporter.writeGlb(ExportFixtures.job(hero, 4, clips), dir.resolve("clips.glb"))));
         files.add(last(GltfExporter.writeGlb(new ExportJob(hero, null, ShippedClipsExportTest.shippedClips(hero), 4),
                 dir.resolve("shipped clips.glb"))));
+        files.add(last(GltfExporter.writeGlb(ExportFixtures.partedJob(hero, 4, clips), dir.resolve("parts.glb"))));
         RiggedCharacter biped = ExportFixtures.testBiped();
+        files.add(last(GltfExporter.writeGltf(ExportFixtures.partedJob(biped, 4), dir.resolve("biped parts.gltf"))));
         files.add(last(GltfExporter.writeGlb(ExportFixtures.job(biped, 1), dir.resolve("biped1.glb"))));
         files.add(last(GltfExporter.writeGlb(ExportFixtures.job(biped, 16), dir.resolve("biped16.glb"))));
         validate(files);

@@ -24,10 +24,14 @@ class SpineExportTest {
 
     /** Largest distance from a Spine vertex to Posegen's vertex with the same texture coordinate; every canvas vertex must be found. */
     static double maxError(Map<List<Float>, double[]> spine, RiggedCharacter c, float[] posegen) {
-        float[] uv = c.mesh().uvs();
+        return maxError(spine, c.mesh().uvs(), posegen);
+    }
+
+    /** As above for any mesh: {@code uv} its texture coordinates, {@code posegen} its positions. */
+    static double maxError(Map<List<Float>, double[]> spine, float[] uv, float[] posegen) {
         double max = 0;
         Set<Integer> seen = new HashSet<>();
-        for (int v = 0; v < c.mesh().vertexCount(); v++) {
+        for (int v = 0; v < uv.length / 2; v++) {
             double[] s = spine.get(List.of(uv[2 * v], uv[2 * v + 1]));
             if (s == null) {
                 continue; // a vertex no kept triangle uses
@@ -37,6 +41,48 @@ class SpineExportTest {
         }
         assertEquals(spine.size(), seen.size(), "every Spine vertex is a canvas vertex");
         return max;
+    }
+
+    @Test
+    void withPartsEachPartIsItsOwnSlotAndReproducesThePartsAtEveryFrame() throws Exception {
+        RiggedCharacter c = ExportFixtures.defaultCharacter();
+        ResolvedClip mix = ExportFixtures.clip("mix", c);
+        ExportJob job = ExportFixtures.partedJob(c, 8, mix);
+        ExportMesh mesh = ExportMesh.of(job);
+        ExportFormat.SPINE.write(job, dir.resolve("parts"));
+        JsonNode json = Json.read(dir.resolve("parts.json"));
+        // one slot per part, in the parts' drawing order, each its own attachment
+        List<String> expected = new java.util.ArrayList<>();
+        for (int p : job.parts().drawOrder()) {
+            if (job.parts().mesh(p).triangleCount() > 0) {
+                expected.add(job.parts().map().groups().name(p));
+            }
+        }
+        List<String> names = new java.util.ArrayList<>();
+        json.get("slots").forEach(s -> names.add(s.get("name").asText()));
+        assertEquals(expected, names);
+        assertTrue(names.size() >= 10, "head, torso and eight limb parts: " + names);
+        var page = javax.imageio.ImageIO.read(dir.resolve("parts.png").toFile());
+        assertTrue(Files.readString(dir.resolve("parts.atlas")).startsWith("parts.png\nsize:" + page.getWidth() + "," + page.getHeight()));
+        SpineFormula spine = new SpineFormula(json);
+        double setup = maxError(spine.meshVertices(spine.world(null, 0)), mesh.uvs(), mesh.restPositions());
+        assertTrue(setup < 0.5, "setup pose within 0.5 px of the parts' rest meshes, got " + setup);
+        double worst = 0;
+        for (int f = 0; f < mix.clip().frameCount(); f += 3) {
+            double t = mix.clip().frameTime(f);
+            worst = Math.max(worst, maxError(spine.meshVertices(spine.world("mix", t)), mesh.uvs(),
+                    ExportFixtures.posegenAt(mesh, c, mix, t)));
+        }
+        assertTrue(worst < 0.5, "every third frame within 0.5 px of Posegen's parts, worst " + worst);
+        assertEquals(vertexCountOf(job), mesh.vertexCount(), "every part's vertices, none shared");
+    }
+
+    private static int vertexCountOf(ExportJob job) {
+        int n = 0;
+        for (int p = 0; p < job.parts().partCount(); p++) {
+            n += job.parts().mesh(p).vertexCount();
+        }
+        return n;
     }
 
     @Test

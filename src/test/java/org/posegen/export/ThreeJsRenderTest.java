@@ -16,6 +16,7 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.posegen.animation.ResolvedClip;
 import org.posegen.render.OffscreenRenderer;
+import org.posegen.render.PartsRender;
 import org.posegen.render.RenderStyle;
 import org.posegen.scene.RiggedCharacter;
 import org.posegen.testutil.GlTestSupport;
@@ -47,14 +48,27 @@ class ThreeJsRenderTest {
     void threeJsShowsTheSameSilhouetteAtTheClipsMiddleFrame() throws Exception {
         RiggedCharacter c = ExportFixtures.defaultCharacter();
         ResolvedClip rc = ExportFixtures.clip("mix", c);
+        compare("hero", new ExportJob(c, null, List.of(rc), ExportJob.DEFAULT_INFLUENCES), rc);
+    }
+
+    @Test
+    void withPartsThreeJsShowsTheSameSilhouetteAsPosegensParts() throws Exception {
+        RiggedCharacter c = ExportFixtures.defaultCharacter();
+        ResolvedClip rc = ExportFixtures.clip("mix", c);
+        compare("parts", ExportFixtures.partedJob(c, ExportJob.DEFAULT_INFLUENCES, rc), rc);
+    }
+
+    /** Exports the job as NAME.glb, renders the clip's middle frame in three.js and in Posegen, and compares the silhouettes. */
+    private static void compare(String name, ExportJob job, ResolvedClip rc) throws Exception {
+        RiggedCharacter c = job.character();
         Path dir = Path.of("target", "export-threejs").toAbsolutePath();
         Files.createDirectories(dir);
-        Path glb = dir.resolve("hero.glb");
-        GltfExporter.writeGlb(ExportFixtures.job(c, ExportJob.DEFAULT_INFLUENCES, rc), glb);
+        Path glb = dir.resolve(name + ".glb");
+        GltfExporter.writeGlb(job, glb);
         int frame = rc.clip().frameCount() / 2;
         double t = rc.clip().frameTime(frame);
         int w = c.picture().getWidth(), h = c.picture().getHeight();
-        Path three = dir.resolve("threejs-frame" + frame + ".png");
+        Path three = dir.resolve(name + "-threejs-frame" + frame + ".png");
         Files.deleteIfExists(three);
         NodeTools.run("render-three.js", List.of(glb.toString(), "" + w, "" + h, three.toString(), rc.clip().name(), "" + t), 180);
         BufferedImage theirs = ImageIO.read(three.toFile());
@@ -65,10 +79,15 @@ class ThreeJsRenderTest {
         c.setAngles(rc.sample(t));
         BufferedImage ours;
         try (OffscreenRenderer r = new OffscreenRenderer()) {
-            r.setTriangleOrder(c.triangleOrder());
-            ours = r.render(c.mesh(), c.positions(), c.picture(), new RenderStyle(), 1.0, null);
+            if (job.parts() != null) {
+                job.parts().deform();
+                ours = PartsRender.render(r, job.parts(), new RenderStyle(), 1.0);
+            } else {
+                r.setTriangleOrder(c.triangleOrder());
+                ours = r.render(c.mesh(), c.positions(), c.picture(), new RenderStyle(), 1.0, null);
+            }
         }
-        ImageIO.write(ours, "png", dir.resolve("posegen-frame" + frame + ".png").toFile());
+        ImageIO.write(ours, "png", dir.resolve(name + "-posegen-frame" + frame + ".png").toFile());
         long both = 0, either = 0, theirsOpaque = 0;
         for (int y = 0; y < h; y++) {
             for (int x = 0; x < w; x++) {
@@ -79,8 +98,8 @@ class ThreeJsRenderTest {
             }
         }
         double iou = (double) both / either;
-        System.out.printf("three.js vs Posegen silhouette at %s frame %d (t = %.3f s): IoU %.4f, %d px opaque in three.js%n",
-                rc.clip().name(), frame, t, iou, theirsOpaque);
+        System.out.printf("%s: three.js vs Posegen silhouette at %s frame %d (t = %.3f s): IoU %.4f, %d px opaque in three.js%n",
+                name, rc.clip().name(), frame, t, iou, theirsOpaque);
         assertTrue(theirsOpaque > 0.05 * w * h, "three.js drew the character: " + theirsOpaque + " opaque pixels");
         assertTrue(iou >= 0.95, "silhouette IoU " + iou);
     }
