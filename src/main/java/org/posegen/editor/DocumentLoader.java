@@ -10,11 +10,14 @@ import org.posegen.editor.document.Mode;
 import org.posegen.editor.edit.DocumentEdit;
 import org.posegen.editor.edit.ImportPictureEdit;
 import org.posegen.io.InputException;
+import org.posegen.io.PartMapIO;
 import org.posegen.io.PictureIO;
 import org.posegen.io.PoseIO;
 import org.posegen.io.ProjectIO;
 import org.posegen.io.WeightsIO;
 import org.posegen.mesh.CanvasMesh;
+import org.posegen.parts.PartGroups;
+import org.posegen.parts.PartMap;
 import org.posegen.skeleton.LocalPose;
 import org.posegen.skeleton.SkeletonData;
 import org.posegen.skeleton.SkeletonEdits;
@@ -50,21 +53,32 @@ public final class DocumentLoader {
         Document doc = session.document();
         session.batch(() -> {
             session.replaceDocument(o.state(), Mode.POSE, file.toAbsolutePath());
-            if (o.painted() != null) {
-                session.follow(doc.change(() -> doc.setPainted(doc.weightKey(), o.painted())));
-            }
-            session.follow(doc.change(() -> doc.setTimeline(o.clip())));
+            session.follow(doc.change(() -> {
+                if (o.painted() != null) {
+                    doc.setPainted(doc.weightKey(), o.painted());
+                }
+                doc.setTimeline(o.clip());
+                doc.clearParts();
+                doc.setPartsOn(o.parts());
+                if (o.partLabels() != null) {
+                    doc.setPartLabels(doc.partKey(), o.partLabels());
+                }
+            }));
         });
     }
 
     /** Saves the document as a project file and remembers it as the session's project. */
     public void saveProject(Path file) {
-        save(session.document(), file, session.binding().paintedWeights());
+        Document doc = session.document();
+        save(doc, file, session.binding().paintedWeights(), doc.partsOn() ? session.parts().map() : null);
         session.saved(file);
     }
 
-    /** A project read from its file: the document, the painted weights it holds (or null) and its clip. */
-    public record Opened(DocumentState state, Weights painted, Timeline clip) {
+    /**
+     * A project read from its file: the document, the painted weights it holds (or null), its clip,
+     * whether its body parts are on, and its part map's labels (or null for the automatic map).
+     */
+    public record Opened(DocumentState state, Weights painted, Timeline clip, boolean parts, short[] partLabels) {
     }
 
     /**
@@ -114,24 +128,27 @@ public final class DocumentLoader {
         LocalPose pose = PoseIO.localPose(file, p.rig(), p.pose());
         Weights w = p.weights() == null ? null : WeightsIO.fromJson(file, p.weights(), p.rig(), m);
         Timeline clip = p.clip() != null ? p.clip() : Timeline.empty(null);
-        return new Opened(new DocumentState(img, p.picture(), m, p.rig(), p.settings(), pose), w, clip);
+        short[] labels = p.partMap() == null ? null : PartMapIO.labels(file, p.partMap(), PartGroups.of(p.rig()).names(), img);
+        return new Opened(new DocumentState(img, p.picture(), m, p.rig(), p.settings(), pose), w, clip, p.parts(), labels);
     }
 
     /**
      * Saves a document as a project file, atomically.
      *
      * @param painted the painted weights in use, or null
+     * @param parts   the part map in use when the body parts are on, else null (saved as off)
      * @throws IllegalStateException if the picture did not come from a file
      * @throws InputException if the file cannot be written
      */
-    public static void save(Document doc, Path file, Weights painted) {
+    public static void save(Document doc, Path file, Weights painted, PartMap parts) {
         if (doc.picturePath() == null) {
             throw new IllegalStateException("the picture was not loaded from a file, so a project cannot refer to it");
         }
         String name = file.getFileName() == null ? "pose" : file.getFileName().toString().replaceFirst("\\.posegen$", "");
         SkeletonData rig = doc.rig();
         ProjectIO.write(file, new ProjectIO.Project(doc.picturePath(), rig, doc.settings(), doc.pose().toPose(name, rig),
-                painted == null ? null : WeightsIO.toJson(painted, rig, doc.mesh()), doc.timeline()));
+                painted == null ? null : WeightsIO.toJson(painted, rig, doc.mesh()), doc.timeline(), parts != null,
+                parts == null ? null : PartMapIO.toJson(parts.width(), parts.height(), parts.groups().names(), parts.labels())));
     }
 
     /** The picture's opaque box, or the whole picture when it has none. */

@@ -55,7 +55,8 @@ public final class EditorSession implements AutoCloseable {
     private final Gestures gestures = new Gestures(this);
     private final PoseOperations posing = new PoseOperations(this);
     private final DocumentLoader loader = new DocumentLoader(this);
-    private String notice;
+    private final BodyParts parts = new BodyParts(this);
+    private final Notices notices = new Notices();
 
     /**
      * A session on a document, in the given mode, with an empty history. Binding is requested at
@@ -258,6 +259,11 @@ public final class EditorSession implements AutoCloseable {
         return posing;
     }
 
+    /** The body parts: on or off, the part map, tinted display, part brush and cut. */
+    public BodyParts parts() {
+        return parts;
+    }
+
     /** Importing pictures, opening and saving projects. */
     public DocumentLoader loader() {
         return loader;
@@ -316,7 +322,7 @@ public final class EditorSession implements AutoCloseable {
         });
         boolean moved = parts.contains(DocumentPart.RIG) || parts.contains(DocumentPart.PICTURE);
         react(parts, moved && mode == Mode.FIT ? FIT_BIND_DELAY_MILLIS : 0);
-        notePaint(hadPaint);
+        notices.paint(hadPaint, doc.paintedNow() != null, doc.settings().method());
         fire(Change.DOCUMENT);
     }
 
@@ -371,26 +377,15 @@ public final class EditorSession implements AutoCloseable {
                 case RIG -> fire(Change.RIG);
                 case SETTINGS -> fire(Change.SETTINGS);
                 case TIMELINE -> fire(Change.TIMELINE);
-                default -> {
-                }
+                default -> { }
             }
         }
         refreshDisplay();
     }
 
-    /** Leaves a notice when a change put painted weights out of use, or back into use. */
-    private void notePaint(boolean hadPaint) {
-        boolean hasPaint = doc.paintedNow() != null;
-        if (hadPaint && !hasPaint) {
-            notice = "Painted weights replaced by a new " + doc.settings().method().id() + " bind; Undo restores them";
-        } else if (!hadPaint && hasPaint) {
-            notice = "Painted weights restored";
-        }
-    }
-
     /** Leaves a notice for the user about the change being made (shown after it). */
     void notice(String n) {
-        notice = n;
+        notices.set(n);
     }
 
     /**
@@ -398,9 +393,7 @@ public final class EditorSession implements AutoCloseable {
      * weights went out of use or came back (undo). The editor shows it after each {@link Change#DOCUMENT}.
      */
     public String takeNotice() {
-        String n = notice;
-        notice = null;
-        return n;
+        return notices.take();
     }
 
     // ------------------------------------------------------------------ preview

@@ -29,22 +29,30 @@ import org.posegen.skinning.SkinningMethod;
  * }</pre>
  * {@code sigma} is null when the rig's default is used; {@code skinning.blend} ({@code linear} or
  * {@code rigid}) is written only when rigid; {@code weights} only when they were painted by hand; {@code clip} only when the timeline has keys or
- * another rate or loop than a new clip's (projects without it open with a new, empty clip).
+ * another rate or loop than a new clip's (projects without it open with a new, empty clip); {@code parts} only when the body
+ * parts are on ({@code "mode": "auto"}), with the part map in use ({@link PartMapIO}). A project
+ * without {@code parts} (every project before them) has them off.
  */
 public final class ProjectIO {
     /** The file name extension, without the dot. */
     public static final String EXTENSION = "posegen";
     /** The format version this code writes and reads. */
     public static final int VERSION = 1;
-    private static final List<String> FIELDS = List.of("posegen", "picture", "rig", "skinning", "pose", "weights", "clip");
+    private static final List<String> FIELDS = List.of("posegen", "picture", "rig", "skinning", "pose", "weights", "clip", "parts");
     private static final List<String> SKINNING_FIELDS = List.of("method", "sigma", "cell", "trim", "blend");
 
     /**
      * A project's content; {@code picture} is absolute (resolved against the project's folder);
      * {@code weights} is a painted weight map in the {@code WeightsIO} form, or null when the
-     * weights follow from the skinning settings; {@code clip} is the timeline, or null for a new empty one.
+     * weights follow from the skinning settings; {@code clip} is the timeline, or null for a new empty one; {@code parts}
+     * whether the body parts are on, and {@code partMap} the part map in the {@code PartMapIO} form (null: the automatic one).
      */
-    public record Project(Path picture, SkeletonData rig, BindSettings settings, Pose pose, JsonNode weights, Timeline clip) {
+    public record Project(Path picture, SkeletonData rig, BindSettings settings, Pose pose, JsonNode weights, Timeline clip,
+                          boolean parts, JsonNode partMap) {
+        public Project(Path picture, SkeletonData rig, BindSettings settings, Pose pose, JsonNode weights, Timeline clip) {
+            this(picture, rig, settings, pose, weights, clip, false, null);
+        }
+
         public Project(Path picture, SkeletonData rig, BindSettings settings, Pose pose, JsonNode weights) {
             this(picture, rig, settings, pose, weights, null);
         }
@@ -96,7 +104,28 @@ public final class ProjectIO {
         }
         JsonNode clipNode = root.get("clip");
         Timeline clip = clipNode == null || clipNode.isNull() ? null : ClipIO.parseTimeline(file, clipNode, Home.poseFolders());
-        return new Project(picture, rig, settings, pose, weights, clip);
+        JsonNode parts = root.get("parts");
+        boolean partsOn = false;
+        JsonNode map = null;
+        if (parts != null && !parts.isNull()) {
+            if (!parts.isObject()) {
+                throw new InputException(file, "\"parts\" must be an object with \"mode\" (auto or none), got " + Json.brief(parts));
+            }
+            Json.onlyFields(file, parts, List.of("mode", "map"), "parts: ");
+            String mode = Json.field(file, parts, "mode", "parts: ").asText();
+            if (!mode.equals("auto") && !mode.equals("none")) {
+                throw new InputException(file, "parts: \"mode\" must be auto or none, got " + Json.brief(parts.get("mode")));
+            }
+            partsOn = mode.equals("auto");
+            map = parts.get("map");
+            if (map != null && map.isNull()) {
+                map = null;
+            }
+            if (map != null && !map.isObject()) {
+                throw new InputException(file, "parts: \"map\" must be a part map object, got " + map.getNodeType());
+            }
+        }
+        return new Project(picture, rig, settings, pose, weights, clip, partsOn, map);
     }
 
     /** Writes a project file atomically; the picture path is stored relative to the file's folder. */
@@ -137,6 +166,13 @@ public final class ProjectIO {
         Timeline c = p.clip();
         if (c != null && (c.keyCount() > 0 || c.loop() || c.fps() != Timeline.DEFAULT_FPS || !c.name().equals(Timeline.DEFAULT_NAME))) {
             root.set("clip", ClipIO.toJson(c));
+        }
+        if (p.parts()) {
+            ObjectNode parts = root.putObject("parts");
+            parts.put("mode", "auto");
+            if (p.partMap() != null) {
+                parts.set("map", p.partMap());
+            }
         }
         return root;
     }

@@ -148,7 +148,7 @@ public final class WeightsIO {
         } catch (IllegalArgumentException e) {
             throw new InputException(file, ctx + "\"data\" is not base64 (" + e.getMessage() + ")", e);
         }
-        ByteBuffer raw = ByteBuffer.wrap(inflate(file, packed, 2L * n + 6L * n * nb)).order(ByteOrder.LITTLE_ENDIAN);
+        ByteBuffer raw = ByteBuffer.wrap(inflate(file, ctx, packed, 2L * n + 6L * n * nb)).order(ByteOrder.LITTLE_ENDIAN);
         float[] w = Weights.allocate(n, nb);
         Weights weights = new Weights(n, nb, w);
         try {
@@ -190,7 +190,8 @@ public final class WeightsIO {
         return weights;
     }
 
-    private static byte[] deflate(byte[] raw) {
+    /** Deflates (best speed); shared with {@link PartMapIO}. */
+    static byte[] deflate(byte[] raw) {
         Deflater d = new Deflater(Deflater.BEST_SPEED);
         try {
             d.setInput(raw);
@@ -206,8 +207,11 @@ public final class WeightsIO {
         }
     }
 
-    /** Inflates, refusing more than {@code maxBytes} (a damaged or hostile stream cannot blow up memory). */
-    private static byte[] inflate(Path file, byte[] packed, long maxBytes) {
+    /**
+     * Inflates, refusing more than {@code maxBytes} (a damaged or hostile stream cannot blow up
+     * memory); messages start with {@code ctx}. Shared with {@link PartMapIO}.
+     */
+    static byte[] inflate(Path file, String ctx, byte[] packed, long maxBytes) {
         Inflater inf = new Inflater();
         try {
             inf.setInput(packed);
@@ -216,17 +220,17 @@ public final class WeightsIO {
             while (!inf.finished()) {
                 int got = inf.inflate(buf);
                 if (got == 0 && (inf.needsInput() || inf.needsDictionary())) {
-                    throw new InputException(file, "weights: \"data\" is truncated");
+                    throw new InputException(file, ctx + "\"data\" is truncated");
                 }
                 if (out.size() + got > maxBytes) {
-                    throw new InputException(file, "weights: \"data\" unpacks to more than the " + maxBytes
-                            + " bytes this canvas and rig can need");
+                    throw new InputException(file, ctx + "\"data\" unpacks to more than the " + maxBytes
+                            + " bytes it can need");
                 }
                 out.write(buf, 0, got);
             }
             return out.toByteArray();
         } catch (DataFormatException e) {
-            throw new InputException(file, "weights: \"data\" is not a deflate stream (" + e.getMessage() + ")", e);
+            throw new InputException(file, ctx + "\"data\" is not a deflate stream (" + e.getMessage() + ")", e);
         } finally {
             inf.end();
         }

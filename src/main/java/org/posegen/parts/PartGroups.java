@@ -154,6 +154,11 @@ public final class PartGroups {
         return names[p];
     }
 
+    /** Every part's {@link #name}, in part order. */
+    public List<String> names() {
+        return List.of(names);
+    }
+
     /** Where part {@code p} stands in drawing order: 0 is drawn first (at the back). */
     public int drawRank(int p) {
         return drawRank[p];

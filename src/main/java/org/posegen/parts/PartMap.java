@@ -88,6 +88,29 @@ public final class PartMap {
         return t * t * (3 - 2 * t);
     }
 
+    /**
+     * This map with other labels (a part map edited by hand): the same parts and blend bands, the
+     * labels copied.
+     *
+     * @throws IllegalArgumentException if the labels are not one per pixel, or name no part
+     */
+    public PartMap relabelled(short[] newLabels) {
+        if (newLabels.length != labels.length) {
+            throw new IllegalArgumentException("part labels have " + newLabels.length + " pixels, the map " + labels.length);
+        }
+        int n = partCount();
+        for (int i = 0; i < newLabels.length; i++) {
+            if (newLabels[i] < NONE || newLabels[i] >= n) {
+                throw new IllegalArgumentException("pixel " + i + " has part " + newLabels[i] + ", the map has " + n + " parts");
+            }
+            if ((newLabels[i] == NONE) != (labels[i] == NONE)) {
+                throw new IllegalArgumentException("pixel " + i + (labels[i] == NONE ? " is transparent" : " is opaque")
+                        + " but labelled " + (newLabels[i] == NONE ? "none" : "part " + newLabels[i]));
+            }
+        }
+        return new PartMap(width, height, newLabels.clone(), groups, bandRadius);
+    }
+
     /** Pixel counts per part. */
     public int[] areas() {
         int[] a = new int[partCount()];

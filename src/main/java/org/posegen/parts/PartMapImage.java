@@ -17,6 +17,38 @@ public final class PartMapImage {
         return 0xFF000000 | PALETTE[p % PALETTE.length];
     }
 
+    /** How much of a part's colour a tinted pixel takes, 0..1. */
+    public static final double TINT = 0.45;
+
+    /**
+     * A picture's pixels tinted by part, {@link #TINT} of each pixel's part colour over its own,
+     * alpha kept, pixels in no part unchanged: the editor's "tinted parts" display.
+     *
+     * @param argb   straight ARGB pixels, row by row
+     * @param labels the part of each pixel (or {@link PartMap#NONE}), or null to tint every pixel as {@code part}
+     * @param part   the part when {@code labels} is null
+     * @return a new array
+     */
+    public static int[] tint(int[] argb, short[] labels, int part) {
+        int[] out = new int[argb.length];
+        for (int i = 0; i < argb.length; i++) {
+            int l = labels == null ? part : labels[i];
+            int c = argb[i];
+            if (l < 0 || (c >>> 24) == 0) {
+                out[i] = c;
+                continue;
+            }
+            int t = colour(l);
+            int r = mix((c >> 16) & 0xFF, (t >> 16) & 0xFF), g = mix((c >> 8) & 0xFF, (t >> 8) & 0xFF), b = mix(c & 0xFF, t & 0xFF);
+            out[i] = (c & 0xFF000000) | (r << 16) | (g << 8) | b;
+        }
+        return out;
+    }
+
+    private static int mix(int own, int tint) {
+        return (int) Math.round(own + TINT * (tint - own));
+    }
+
     /** A new TYPE_INT_ARGB picture of the map. */
     public static BufferedImage of(PartMap map) {
         int w = map.width(), h = map.height();

@@ -13,6 +13,7 @@ import java.util.concurrent.CopyOnWriteArrayList;
 import org.posegen.animation.Timeline;
 import org.posegen.mesh.AlphaMask;
 import org.posegen.mesh.CanvasMesh;
+import org.posegen.parts.PartRelabel;
 import org.posegen.skeleton.LocalPose;
 import org.posegen.skeleton.SkeletonData;
 import org.posegen.skinning.BindSettings;
@@ -23,8 +24,10 @@ import org.posegen.skinning.Weights;
  * The open document, the one thing undoable edits change: the picture (TYPE_INT_ARGB) and the file
  * it came from, its canvas mesh and alpha mask, the rest rig, the skinning settings, the pose (as
  * {@link LocalPose} local rotations) and the weight maps painted by hand, each kept by the
- * {@link WeightKey} it was painted for (kept for undo, never evicted), and the clip being made on
- * the timeline ({@link Timeline}; a new document has one without keys).
+ * {@link WeightKey} it was painted for (kept for undo, never evicted), the clip being made on
+ * the timeline ({@link Timeline}; a new document has one without keys), whether the body parts are
+ * on, and the part maps edited by hand, each kept by the {@link PartKey} it was made for (kept like
+ * the painted weights).
  *
  * <p>Every setter keeps the document consistent (the pose always has one rotation per bone, the
  * mesh always fits the picture). Setters called inside {@link #change(Runnable)} are reported to
@@ -34,6 +37,8 @@ import org.posegen.skinning.Weights;
 public final class Document {
     private final List<DocumentListener> listeners = new CopyOnWriteArrayList<>();
     private final Map<WeightKey, Weights> painted = new HashMap<>();
+    private final Map<PartKey, short[]> partLabels = new HashMap<>();
+    private boolean parts;
     /** Alpha masks by picture (identity), so a picture met again keeps its weight key (undo of an import). */
     private final Map<BufferedImage, byte[]> masks = new WeakHashMap<>();
     private final EnumSet<DocumentPart> pending = EnumSet.noneOf(DocumentPart.class);
@@ -110,7 +115,22 @@ public final class Document {
         return painted.get(key);
     }
 
-    /** Everything but the painted weights, as one value. */
+    /** Whether the picture is cut into body parts. */
+    public boolean partsOn() {
+        return parts;
+    }
+
+    /** What an edited part map of the document as it is now is kept by. */
+    public PartKey partKey() {
+        return new PartKey(picture, rig);
+    }
+
+    /** The part labels edited by hand for {@code k} (one per pixel), or null for the automatic map; the live array, do not modify. */
+    public short[] partLabels(PartKey k) {
+        return partLabels.get(k);
+    }
+
+    /** Everything but the painted weights and the parts, as one value. */
     public DocumentState state() {
         return new DocumentState(picture, picturePath, mesh, rig, settings, pose);
     }
@@ -237,6 +257,47 @@ public final class Document {
                 stroke.undo(w);
             }
             touch(DocumentPart.WEIGHTS);
+        });
+    }
+
+    /** Turns the body parts on or off. */
+    public void setPartsOn(boolean on) {
+        change(() -> {
+            parts = on;
+            touch(DocumentPart.PARTS);
+        });
+    }
+
+    /** Keeps {@code labels} (one per pixel, owned from now on) as the edited part map for {@code k}, or forgets it (null). */
+    public void setPartLabels(PartKey k, short[] labels) {
+        change(() -> {
+            if (labels == null) {
+                partLabels.remove(k);
+            } else {
+                partLabels.put(k, labels);
+            }
+            touch(DocumentPart.PARTS);
+        });
+    }
+
+    /** Applies ({@code redo}) or takes back a change of the edited part map for {@code k}, if any. */
+    public void relabel(PartKey k, PartRelabel r, boolean redo) {
+        short[] labels = partLabels.get(k);
+        if (labels == null) {
+            return; // cannot happen: edited maps are never dropped while their edits live
+        }
+        change(() -> {
+            r.apply(labels, redo);
+            touch(DocumentPart.PARTS);
+        });
+    }
+
+    /** Parts off and every edited part map forgotten (a new document). */
+    public void clearParts() {
+        change(() -> {
+            parts = false;
+            partLabels.clear();
+            touch(DocumentPart.PARTS);
         });
     }
 

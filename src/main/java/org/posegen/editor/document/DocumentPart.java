@@ -13,5 +13,7 @@ public enum DocumentPart {
     /** The painted weight maps. */
     WEIGHTS,
     /** The clip on the timeline. */
-    TIMELINE
+    TIMELINE,
+    /** The body parts: on or off, or a part map edited by hand. */
+    PARTS
 }

@@ -1,0 +1,145 @@
+package org.posegen.editor;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import org.junit.jupiter.api.Test;
+import org.posegen.editor.document.Mode;
+import org.posegen.io.InputException;
+import org.posegen.io.Json;
+import org.posegen.parts.PartMap;
+import org.posegen.parts.PartedCharacter;
+
+/** The session's body parts: the setting, the part brush and the cut tool as undo steps, the tinted display, and the project file. */
+class BodyPartsSessionTest extends PoseDocumentTestBase {
+    private int head() {
+        return model.parts().map().groups().partOf(model.rig().indexOf("head"));
+    }
+
+    @Test
+    void partsOnIsOneUndoStepAndCutsTheBoundCharacter() {
+        model.bindNow();
+        assertNull(model.parts().shown(), "off by default: the one canvas");
+        model.parts().setOn(true);
+        assertTrue(model.parts().on());
+        assertEquals("Undo Body parts on", model.undoName());
+        PartedCharacter pc = model.parts().shown();
+        assertNotNull(pc);
+        assertEquals(model.parts().map().partCount(), pc.partCount());
+        assertTrue(pc.partCount() >= 10, "head, torso and two parts per limb");
+        model.setMode(Mode.FIT);
+        assertNull(model.parts().shown(), "fit mode shows the rest picture whole");
+        model.setMode(Mode.POSE);
+        model.undo();
+        assertFalse(model.parts().on());
+        assertNull(model.parts().shown());
+        model.redo();
+        assertTrue(model.parts().on());
+    }
+
+    @Test
+    void aBrushStrokeIsOneEditShownTintedWhileDrawn() {
+        model.parts().setOn(true);
+        model.parts().setTinted(true);
+        model.setMode(Mode.FIT);
+        int head = head();
+        int before = model.parts().partAt(200, 150);
+        assertNotEquals(head, before);
+        int plain = model.picture().getRGB(200, 150);
+        assertNotEquals(plain, model.parts().tintedPicture().getRGB(200, 150), "tinted");
+        int tintedBefore = model.parts().tintedPicture().getRGB(200, 150);
+        model.parts().beginBrush(head);
+        model.parts().brushDab(200, 145, 6);
+        model.parts().brushDab(200, 150, 6);
+        assertEquals(head, model.parts().partAt(200, 150), "the stroke shows while it is drawn");
+        assertNotEquals(tintedBefore, model.parts().tintedPicture().getRGB(200, 150), "in the head's colour now");
+        assertNull(model.document().partLabels(model.document().partKey()), "nothing in the document until the stroke ends");
+        model.parts().endBrush();
+        assertEquals(head, model.parts().partAt(200, 150));
+        assertEquals("Undo Move pixels to " + model.parts().map().groups().name(head), model.undoName());
+        model.undo();
+        assertEquals(before, model.parts().partAt(200, 150), "one undo takes the whole stroke back");
+        assertNull(model.document().partLabels(model.document().partKey()));
+        model.redo();
+        assertEquals(head, model.parts().partAt(200, 150));
+        model.undo();
+        model.undo();
+        assertFalse(model.parts().on(), "then the parts setting");
+    }
+
+    @Test
+    void aCutIsOneEdit() {
+        model.parts().setOn(true);
+        PartMap m = model.parts().map();
+        int head = head();
+        // a cut across the neck, lower than the automatic one: the head part ends there
+        double[] neck = {m.groups().joint(head)[0], m.groups().joint(head)[1]};
+        float y = (float) (neck[1] + 12);
+        assertTrue(model.parts().cut(new float[]{(float) neck[0] - 60, y, (float) neck[0] + 60, y}, 20));
+        assertTrue(model.undoName().startsWith("Undo Cut "), model.undoName());
+        short[] after = model.document().partLabels(model.document().partKey()).clone();
+        model.undo();
+        assertNull(model.document().partLabels(model.document().partKey()));
+        model.redo();
+        assertArrayEquals(after, model.document().partLabels(model.document().partKey()));
+    }
+
+    @Test
+    void partsAndAnEditedMapSaveAndReopenTheSame() throws Exception {
+        model.parts().setOn(true);
+        model.setMode(Mode.FIT);
+        model.parts().beginBrush(head());
+        model.parts().brushDab(200, 150, 8);
+        model.parts().endBrush();
+        short[] labels = model.parts().map().labels().clone();
+        Path file = dir.resolve("parts.posegen");
+        model.loader().saveProject(file);
+        assertEquals("auto", Json.read(file).get("parts").get("mode").asText());
+
+        EditorSession other = new EditorSession(thread, TestDocuments.biped(Files.createDirectories(dir.resolve("x"))), Mode.FIT);
+        try {
+            other.loader().openProject(file);
+            assertTrue(other.parts().on());
+            assertArrayEquals(labels, other.parts().map().labels(), "the part map reopens pixel for pixel");
+            assertFalse(other.canUndo(), "opening is not an edit");
+            // parts off saves no parts, and a project without them opens with them off
+            other.parts().setOn(false);
+            Path off = dir.resolve("off.posegen");
+            other.loader().saveProject(off);
+            assertFalse(Json.read(off).has("parts"));
+            model.loader().openProject(off);
+            assertFalse(model.parts().on());
+            assertNull(model.document().partLabels(model.document().partKey()));
+        } finally {
+            other.close();
+        }
+    }
+
+    @Test
+    void aDamagedPartMapNamesTheProjectFile() throws Exception {
+        model.parts().setOn(true);
+        Path file = dir.resolve("damaged.posegen");
+        model.loader().saveProject(file);
+        ObjectNode root = (ObjectNode) Json.read(file);
+        ((ObjectNode) root.get("parts").get("map")).put("width", 399);
+        Files.write(file, Json.bytes(root));
+        InputException e = assertThrows(InputException.class, () -> model.loader().openProject(file));
+        assertTrue(e.getMessage().contains("damaged.posegen") && e.getMessage().contains("399x500"), e.getMessage());
+        ((ObjectNode) root.get("parts").get("map")).put("width", 400);
+        ((ObjectNode) root.get("parts")).put("mode", "sometimes");
+        Files.write(file, Json.bytes(root));
+        e = assertThrows(InputException.class, () -> model.loader().openProject(file));
+        assertTrue(e.getMessage().contains("\"mode\" must be auto or none"), e.getMessage());
+        assertTrue(model.parts().on(), "a failed open leaves the session as it was");
+    }
+}
