@@ -181,11 +181,13 @@ public final class Playback {
             t = d;
             playing = false;
         }
-        time = t;
-        session.batch(() -> {
-            show();
-            session.fire(Change.TIMELINE);
-        });
+        if (t != time || !playing) {
+            time = t;
+            session.batch(() -> {
+                show();
+                session.fire(Change.TIMELINE);
+            });
+        }
         return playing;
     }
 

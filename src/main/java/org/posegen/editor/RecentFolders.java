@@ -20,7 +20,9 @@ public final class RecentFolders {
         /** Rigs loaded and saved. */
         RIG,
         /** PNG and animation exports (they share one folder). */
-        EXPORT
+        EXPORT,
+        /** Clips opened and saved. */
+        CLIP
     }
 
     private final Path home;

@@ -37,7 +37,8 @@ class CancelledExportTest {
         double[] turned = new double[session.rig().boneCount()];
         turned[1] = 0.8;
         LocalPose raised = LocalPose.of(turned);
-        Exports.Animation job = new Exports.Animation(session, rest, raised, 12, out, "walk", ExportOptions.plain());
+        AnimationExport job = AnimationExport.tween(session, rest, raised, 12, 24, new AnimationExport.Settings(
+                AnimationExport.Format.FRAMES, out, "walk", org.posegen.frames.FrameView.Bounds.PICTURE, 8, ExportOptions.plain()));
         int[] seen = {0};
         try (OffscreenRenderer r = new OffscreenRenderer()) {
             int written = job.run(r, k -> seen[0] = k, () -> seen[0] >= 5);

@@ -44,6 +44,7 @@ final class ActionTable {
         FileCommands f = c.file();
         SkeletonCommands k = c.skeleton();
         PoseCommands p = c.pose();
+        TimelineCommands tl = c.timeline();
         return List.of(
                 new MenuSpec("File", KeyEvent.VK_F, List.of(
                         of("file.open", "Open Project…", "ctrl O", Icons.Kind.OPEN, "Open a project", f::openProject),
@@ -52,13 +53,18 @@ final class ActionTable {
                         SEPARATOR,
                         of("file.import", "Import Picture…", "ctrl I", Icons.Kind.IMPORT,
                                 "Import a picture (PNG or JPEG); the skeleton is placed over it", f::importPicture),
+                        of("file.newClip", "New Clip", "ctrl alt N", null, "Start a new clip on the timeline", tl::newClip),
+                        of("file.openClip", "Open Clip…", "ctrl alt O", null, "Open a clip file onto the timeline", tl::openClip),
+                        of("file.saveClip", "Save Clip…", "ctrl alt S", null, "Save the timeline's clip as a clip file", tl::saveClip),
+                        SEPARATOR,
                         of("file.loadRig", "Load Rig…", "ctrl L", null, null, f::loadRig),
                         of("file.saveRig", "Save Rig…", "ctrl shift L", null, null, f::saveRig),
                         SEPARATOR,
                         of("file.exportPng", "Export PNG…", "ctrl E", Icons.Kind.EXPORT_PNG,
                                 "Export the posed character as a PNG with a transparent background", c.export()::exportPng),
                         of("file.exportAnimation", "Export Animation…", "ctrl shift E", Icons.Kind.EXPORT_ANIMATION,
-                                "Export the frames from one pose to another as PNG files", c.export()::exportAnimation),
+                                "Export the clip (or the frames from one pose to another) as PNG frames, a GIF or a sprite sheet",
+                                c.export()::exportAnimation),
                         SEPARATOR,
                         of("file.quit", "Quit", "ctrl Q", null, null, f::quit))),
                 new MenuSpec("Edit", KeyEvent.VK_D, List.of(
@@ -72,6 +78,12 @@ final class ActionTable {
                         of("view.weights", "Show Weights", "H", Icons.Kind.HEATMAP,
                                 "Show the weight map as a heat map: the selected bone's weights, or each vertex's main bone",
                                 () -> view.setShowWeights(actions.selected("view.weights"))).toggle(false),
+                        of("view.onion", "Onion Skin", "O", Icons.Kind.ONION,
+                                "Show the poses of the keys before and after the playhead, faint behind the character",
+                                () -> {
+                                    view.onion().setShown(actions.selected("view.onion"));
+                                    view.repaint();
+                                }).toggle(false),
                         SEPARATOR,
                         of("view.zoomIn", "Zoom In", "ctrl EQUALS", null, null, () -> view.zoom(1.25))
                                 .alsoKeys("ctrl PLUS", "ctrl ADD"),
@@ -89,6 +101,8 @@ final class ActionTable {
                                 "Rotate clockwise: click a bone to turn it one step, drag to turn it freely"),
                         tool(c, "tool.paint", c.brushTool, "P", Icons.Kind.BRUSH,
                                 "Paint weights: drag over the picture to paint the selected bone's weights (Shift erases, Ctrl smooths)"),
+                        tool(c, "tool.ik", c.ikTool, "I", Icons.Kind.IK,
+                                "IK: drag a hand, forearm, foot or shin and the limb follows (Shift: three bones)"),
                         SEPARATOR,
                         of("tool.step", "Rotation Step…", "ctrl shift T", null, "Degrees one click of a rotate tool turns a bone",
                                 () -> askStep(c, step)))),
@@ -131,6 +145,8 @@ final class ActionTable {
                         SEPARATOR,
                         ActionSpec.placeholder(STORED_POSES),
                         SEPARATOR,
+                        of("pose.mirror", "Mirror Pose", "ctrl M", null, "Swap left and right: the pose reflected about the vertical",
+                                p::mirrorPose),
                         of("pose.save", "Save Pose…", "ctrl P", null, "Save the current pose to your pose folder", p::savePose),
                         SEPARATOR,
                         of("pose.ccw1", "Turn Selected Bone 1° Counter-clockwise", "LEFT", null, null, () -> p.rotateSelected(1))
@@ -142,6 +158,16 @@ final class ActionTable {
                         of("pose.cw10", "Turn Selected Bone 10° Clockwise", "shift RIGHT", null, null,
                                 () -> p.rotateSelected(-10)).alsoKeys("shift DOWN"),
                         of("pose.angle", "Type Angle…", "ctrl T", null, "Type the selected bone's angle", focusAngle::run))),
+                new MenuSpec("Timeline", KeyEvent.VK_L, List.of(
+                        of("timeline.play", "Play / Pause", "SPACE", null, "Play the clip at its rate, or pause", tl::playPause),
+                        of("timeline.start", "Go to Start", "HOME", null, "The playhead to 0 s", tl::toStart),
+                        of("timeline.previous", "Previous Key", "COMMA", null, "The playhead to the key before it", tl::previousKey),
+                        of("timeline.next", "Next Key", "PERIOD", null, "The playhead to the key after it", tl::nextKey),
+                        SEPARATOR,
+                        of("timeline.addKey", "Add Key at Playhead", "K", null,
+                                "A key at the playhead holding the pose shown (replaces a key there)", tl::addKey),
+                        of("timeline.deleteKey", "Delete Key at Playhead", "shift K", null, "Delete the key at the playhead",
+                                tl::deleteKey))),
                 new MenuSpec("Help", KeyEvent.VK_H, List.of(
                         of("help.quickStart", "Quick Start", "F1", null, null, c.help()::quickStart),
                         of("help.about", "About Posegen", "shift F1", null, null, c.help()::about))));

@@ -11,6 +11,7 @@ import org.posegen.editor.EditorSession;
 import org.posegen.editor.RecentFolders;
 import org.posegen.editor.document.Mode;
 import org.posegen.editor.tools.CameraTool;
+import org.posegen.editor.tools.IkTool;
 import org.posegen.editor.tools.MoveTool;
 import org.posegen.editor.tools.RotateTool;
 import org.posegen.editor.tools.Tool;
@@ -30,6 +31,7 @@ final class Commands {
     final RotateTool rotateCcwTool = new RotateTool(true);
     final RotateTool rotateCwTool = new RotateTool(false);
     final WeightBrushTool brushTool = new WeightBrushTool();
+    final IkTool ikTool = new IkTool();
 
     private final EditorSession model;
     private final SceneView view;
@@ -46,6 +48,7 @@ final class Commands {
     private final PoseCommands pose;
     private final ExportCommands export = new ExportCommands(this);
     private final HelpCommands help = new HelpCommands(this);
+    private final TimelineCommands timeline;
 
     Commands(EditorSession model, SceneView view, Prompts prompts) {
         this.model = model;
@@ -56,6 +59,7 @@ final class Commands {
             folders.used(RecentFolders.Kind.PICTURE, pic); // the picture opened with the editor: import from there
         }
         this.pose = new PoseCommands(this);
+        this.timeline = new TimelineCommands(this);
     }
 
     FileCommands file() {
@@ -80,6 +84,10 @@ final class Commands {
 
     HelpCommands help() {
         return help;
+    }
+
+    TimelineCommands timeline() {
+        return timeline;
     }
 
     // ------------------------------------------------------------------ what the groups share
@@ -132,7 +140,7 @@ final class Commands {
     // ------------------------------------------------------------------ Tools menu
 
     List<Tool> tools() {
-        return List.of(cameraTool, moveTool, rotateCcwTool, rotateCwTool, brushTool);
+        return List.of(cameraTool, moveTool, rotateCcwTool, rotateCwTool, brushTool, ikTool);
     }
 
     void addToolListener(Runnable r) {
@@ -155,7 +163,7 @@ final class Commands {
     /** Keeps the active tool in step when the model's mode changes by itself (undo, a pose loaded). */
     void followMode() {
         Tool t = view.tool();
-        if (model.mode() == Mode.FIT && t instanceof RotateTool) {
+        if (model.mode() == Mode.FIT && (t instanceof RotateTool || t == ikTool)) {
             setTool(moveTool);
         } else if (model.mode() == Mode.POSE && t == moveTool) {
             setTool(lastRotateTool);

@@ -41,6 +41,7 @@ public final class EditorWindow extends JFrame {
     private final SkinningControls skinning;
     private final PoseButtons poseButtons;
     private final JMenu poseMenu;
+    private final TimelinePanel timeline;
     private final MenuBarBuilder menus;
     private final SpinnerNumberModel stepModel = new SpinnerNumberModel(3.0, 0.1, 90.0, 0.5);
     private Runnable onClosed = () -> { };
@@ -83,7 +84,12 @@ public final class EditorWindow extends JFrame {
             view.repaint(); // the brush outline takes the new radius
         }));
         JPanel center = new JPanel(new BorderLayout());
-        center.add(view.component(), BorderLayout.CENTER);
+        JPanel viewColumn = new JPanel(new BorderLayout()); // the view with the timeline under it
+        viewColumn.add(view.component(), BorderLayout.CENTER);
+        view.onion().setSkin(commands.timeline().onion());
+        this.timeline = new TimelinePanel(model, commands.timeline(), actions);
+        viewColumn.add(timeline, BorderLayout.SOUTH);
+        center.add(viewColumn, BorderLayout.CENTER);
         JPanel east = new JPanel(new BorderLayout());
         east.add(ToolBars.right(actions, commands, stepModel), BorderLayout.WEST);
         east.add(bonePanel, BorderLayout.CENTER);
@@ -188,6 +194,10 @@ public final class EditorWindow extends JFrame {
     /** Shows a message in the status bar for a few seconds. */
     public void showStatus(String message) {
         status.showMessage(message);
+    }
+
+    TimelinePanel timeline() {
+        return timeline;
     }
 
     BonePanel bonePanel() {

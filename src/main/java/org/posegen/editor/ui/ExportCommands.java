@@ -5,16 +5,21 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 
+import org.posegen.animation.Timeline;
+import org.posegen.editor.AnimationExport;
 import org.posegen.editor.ExportOptions;
 import org.posegen.editor.Exports;
 import org.posegen.editor.PoseLibrary;
 import org.posegen.editor.RecentFolders;
+import org.posegen.frames.FrameView;
 import org.posegen.io.PoseIO;
 import org.posegen.render.OffscreenRenderer;
 import org.posegen.skeleton.LocalPose;
 
 /**
- * The Export menu's commands: the posed picture as a PNG, an animation as PNG frames behind an
+ * The Export menu's commands: the posed picture as a PNG (bounded by the picture, or fit around the
+ * character: preselected when the character leaves the picture), an animation (the clip on the
+ * timeline or an in-between of two poses) as PNG frames, a GIF or a sprite sheet behind an
  * {@link ExportProgressDialog}. Owns the offscreen renderer (made on first use, closed with the
  * window). Runs on the event thread.
  */
@@ -38,17 +43,25 @@ final class ExportCommands {
     }
 
     void exportPng() {
+        c.pose().animator().stop(); // export the pose itself, not a moment of the tween into it
         Path suggestion = c.folderFor(RecentFolders.Kind.EXPORT).resolve(c.baseName() + "_posed.png");
         ExportOptions defaults = new ExportOptions(1, false, false);
-        Prompts.PngRequest r = c.prompts().exportPng(suggestion, defaults, c.model().picture().getWidth(), c.model().picture().getHeight());
+        int[] picture = {c.model().picture().getWidth(), c.model().picture().getHeight()};
+        FrameView fit = Exports.view(c.model(), FrameView.Bounds.FIT);
+        FrameView.Bounds bounds = Exports.leavesPicture(c.model()) ? FrameView.Bounds.FIT : FrameView.Bounds.PICTURE;
+        Prompts.PngRequest r = c.prompts().exportPng(suggestion, defaults, bounds, picture, fit.outputSize(1));
         if (r == null) {
             return;
         }
-        exportPng(r.file(), r.options());
+        exportPng(r.file(), r.options(), r.bounds());
     }
 
     void exportPng(Path file, ExportOptions o) {
-        BufferedImage img = Exports.renderCurrent(c.model(), offscreen(), o);
+        exportPng(file, o, FrameView.Bounds.PICTURE);
+    }
+
+    void exportPng(Path file, ExportOptions o, FrameView.Bounds bounds) {
+        BufferedImage img = Exports.renderCurrent(c.model(), offscreen(), o, bounds);
         org.posegen.io.AtomicFiles.writePng(file, img);
         c.folders().used(RecentFolders.Kind.EXPORT, file);
         c.status("Exported " + file.getFileName() + " (" + img.getWidth() + "x" + img.getHeight() + ")");
@@ -66,26 +79,54 @@ final class ExportCommands {
     }
 
     void exportAnimation() {
+        c.pose().animator().stop();
+        c.timeline().playback().pause();
+        Timeline tl = c.model().document().timeline();
+        boolean hasClip = tl.keyCount() > 0;
+        String prefix = hasClip ? fileSafe(tl.name()) : "frame";
         // The folder of the last PNG or animation export, else a new frames folder in the project's or home folder.
         Path folder = c.folders().last(RecentFolders.Kind.EXPORT);
-        if (folder == null) {
-            folder = c.folderFor(RecentFolders.Kind.EXPORT).resolve(c.baseName() + "_frames");
+        Path out = folder != null ? folder : c.folderFor(RecentFolders.Kind.EXPORT).resolve(c.baseName() + "_frames");
+        String target = poses().isEmpty() ? REST_POSE : poses().get(poses().size() > 4 ? 4 : 0).label();
+        FrameView.Bounds bounds = FrameView.Bounds.PICTURE;
+        if (hasClip) {
+            AnimationExport probe = AnimationExport.clip(c.model(), new AnimationExport.Settings(AnimationExport.Format.FRAMES,
+                    out, prefix, bounds, FrameView.DEFAULT_PADDING, ExportOptions.plain()));
+            bounds = probe.leavesPicture() ? FrameView.Bounds.FIT : FrameView.Bounds.PICTURE;
         }
-        String target = c.pose().poses().isEmpty() ? REST_POSE : c.pose().poses().get(c.pose().poses().size() > 4 ? 4 : 0).label();
-        Prompts.AnimationRequest d = new Prompts.AnimationRequest(folder, "frame", 24, CURRENT_POSE, target,
-                new ExportOptions(1, false, false));
-        Prompts.AnimationRequest r = c.prompts().exportAnimation(d, animationPoseChoices());
+        Prompts.AnimationRequest d = new Prompts.AnimationRequest(out, prefix, 24, CURRENT_POSE, target,
+                ExportOptions.plain(), hasClip, AnimationExport.Format.FRAMES, bounds);
+        String summary = hasClip ? tl.name() + ": " + tl.keyCount() + " keys, " + Timeline.seconds(tl.duration()) + " at "
+                + Commands.degrees(tl.fps()) + " fps" + (tl.loop() ? ", looping" : "") : null;
+        Prompts.AnimationRequest r = c.prompts().exportAnimation(d, animationPoseChoices(), summary);
         if (r == null) {
             return;
         }
-        c.folders().usedFolder(RecentFolders.Kind.EXPORT, r.folder());
-        Exports.Animation job = new Exports.Animation(c.model(), rotationsOf(r.startPose()), rotationsOf(r.targetPose()),
-                r.frames(), r.folder(), r.prefix(), r.options());
-        if (job.wouldOverwrite() && !c.prompts().confirm("Export animation",
-                "Frames named " + r.prefix() + "_….png already exist in " + r.folder() + ". Replace them?")) {
+        AnimationExport.Settings s = new AnimationExport.Settings(r.format(), r.out(), r.prefix(), r.bounds(),
+                FrameView.DEFAULT_PADDING, r.options());
+        AnimationExport job = r.clip() ? AnimationExport.clip(c.model(), s)
+                : AnimationExport.tween(c.model(), rotationsOf(r.startPose()), rotationsOf(r.targetPose()), r.frames(),
+                        hasClip ? tl.fps() : Timeline.DEFAULT_FPS, s);
+        if (r.format() == AnimationExport.Format.FRAMES) {
+            c.folders().usedFolder(RecentFolders.Kind.EXPORT, r.out());
+        } else {
+            c.folders().used(RecentFolders.Kind.EXPORT, r.out());
+        }
+        if (job.wouldOverwrite() && !c.prompts().confirm("Export animation", (r.format() == AnimationExport.Format.FRAMES
+                ? "Frames named " + r.prefix() + "_….png already exist in " + r.out() : r.out().getFileName() + " exists")
+                + ". Replace " + (r.format() == AnimationExport.Format.FRAMES ? "them" : "it") + "?")) {
             return;
         }
-        runAnimation(job, r.folder());
+        runAnimation(job, r.out());
+    }
+
+    private List<PoseLibrary.Entry> poses() {
+        return c.pose().poses();
+    }
+
+    private static String fileSafe(String s) {
+        String r = s.replaceAll("[^A-Za-z0-9._-]", "_");
+        return r.isBlank() ? "frame" : r;
     }
 
     /** Local rotations for a pose choice of the animation dialog. */
@@ -105,7 +146,7 @@ final class ExportCommands {
     }
 
     /** Runs the export on a worker thread behind a modal progress dialog with a cancel button. */
-    private void runAnimation(Exports.Animation job, Path folder) {
+    private void runAnimation(AnimationExport job, Path folder) {
         new ExportProgressDialog(c.window(), job.frames()).run(job, offscreen(), folder, c::status,
                 e -> c.prompts().failed("Export animation", e));
     }

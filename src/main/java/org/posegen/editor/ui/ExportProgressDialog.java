@@ -17,7 +17,7 @@ import javax.swing.JPanel;
 import javax.swing.JProgressBar;
 import javax.swing.SwingWorker;
 
-import org.posegen.editor.Exports;
+import org.posegen.editor.AnimationExport;
 import org.posegen.render.OffscreenRenderer;
 
 /**
@@ -68,7 +68,7 @@ final class ExportProgressDialog {
      * @param status told the outcome ("Wrote N frames to ...", or where it was cancelled)
      * @param failed told the error when the export failed
      */
-    void run(Exports.Animation job, OffscreenRenderer renderer, Path folder, Consumer<String> status, Consumer<Throwable> failed) {
+    void run(AnimationExport job, OffscreenRenderer renderer, Path folder, Consumer<String> status, Consumer<Throwable> failed) {
         SwingWorker<Integer, Integer> worker = new SwingWorker<>() {
             @Override
             protected Integer doInBackground() {

@@ -19,7 +19,7 @@ import javax.swing.UIManager;
 /** The toolbar icons, drawn as vectors so they stay sharp at any scale and follow the theme's colours. */
 final class Icons {
     /** Which picture an icon shows. */
-    enum Kind { BRUSH, HEATMAP, CAMERA, BONES, WIREFRAME, IMPORT, SKINNING, EXPORT_PNG, EXPORT_ANIMATION, ROTATE_CCW, ROTATE_CW, MOVE, UNDO, REDO, POSE, REST, OPEN, SAVE }
+    enum Kind { BRUSH, HEATMAP, CAMERA, BONES, WIREFRAME, IMPORT, SKINNING, EXPORT_PNG, EXPORT_ANIMATION, ROTATE_CCW, ROTATE_CW, MOVE, UNDO, REDO, POSE, REST, OPEN, SAVE, IK, ONION }
 
     static final int SIZE = 20;
     private static final Color ACCENT = new Color(0x4C8DFF);
@@ -72,6 +72,23 @@ final class Icons {
                     g.setColor(fg);
                     g.draw(new Line2D.Double(7, 13, 16.5, 3.5));
                     g.draw(new Line2D.Double(9, 15, 17.5, 5.5));
+                }
+                case ONION -> { // three outlines, the front one solid
+                    g.setColor(fg);
+                    g.draw(new Ellipse2D.Double(2, 5, 8, 11));
+                    g.draw(new Ellipse2D.Double(6, 4.5, 8, 11.5));
+                    g.setColor(accent);
+                    g.fill(new Ellipse2D.Double(10, 4, 8, 12));
+                }
+                case IK -> { // a bent limb reaching for a target
+                    g.setColor(accent);
+                    g.draw(new Line2D.Double(3, 17, 7.5, 8));
+                    g.draw(new Line2D.Double(7.5, 8, 14, 5.5));
+                    g.fill(new Ellipse2D.Double(6, 6.5, 3, 3));
+                    g.setColor(warm);
+                    g.draw(new Ellipse2D.Double(12, 3.5, 5, 5));
+                    g.draw(new Line2D.Double(14.5, 1, 14.5, 2.5));
+                    g.draw(new Line2D.Double(18, 6, 19.5, 6));
                 }
                 case HEATMAP -> {
                     Color[] ramp = {new Color(0x3B4CC0), new Color(0x66C2A5), new Color(0xF1C232), new Color(0xD7301F)};

@@ -76,10 +76,19 @@ final class PoseCommands {
     void loadPose(PoseLibrary.Entry e) {
         Pose p = PoseIO.read(e.file());
         LocalPose from = currentOrRest();
-        model().posing().setPose(PoseIO.localPose(e.file(), model().rig(), p), "Load pose " + p.name());
+        java.util.List<String> missing = model().posing().loadPose(p); // the notice names bones the rig lacks
         c.followMode();
         animator.animate(from, model().pose());
-        c.status("Pose " + p.name());
+        if (missing.isEmpty()) {
+            c.status("Pose " + p.name());
+        }
+    }
+
+    /** Mirrors the pose shown (left and right swapped) as one undo step. */
+    void mirrorPose() {
+        model().posing().mirrorPose();
+        c.followMode();
+        c.status("Mirrored the pose");
     }
 
     void resetPose() {

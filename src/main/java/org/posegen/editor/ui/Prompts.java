@@ -2,7 +2,9 @@ package org.posegen.editor.ui;
 
 import java.nio.file.Path;
 
+import org.posegen.editor.AnimationExport;
 import org.posegen.editor.ExportOptions;
+import org.posegen.frames.FrameView;
 
 /**
  * Everything the editor asks the user: file choices, confirmations, messages. The window uses
@@ -23,11 +25,21 @@ public interface Prompts extends Reporter {
     /** A file to write (overwriting confirmed), or null if the user cancelled. */
     Path saveFile(String title, FileKind kind, Path suggestion);
 
-    /** A PNG to export and how, or null if the user cancelled. */
-    PngRequest exportPng(Path suggestion, ExportOptions defaults, int pictureWidth, int pictureHeight);
+    /**
+     * A PNG to export and how, or null if the user cancelled.
+     *
+     * @param bounds     the bounds to preselect (fit when the posed character leaves the picture)
+     * @param pictureSize the output size with picture bounds at scale 1, {w, h}
+     * @param fitSize    the output size with fit bounds at scale 1
+     */
+    PngRequest exportPng(Path suggestion, ExportOptions defaults, FrameView.Bounds bounds, int[] pictureSize, int[] fitSize);
 
-    /** The settings of an animation export, or null if the user cancelled. */
-    AnimationRequest exportAnimation(AnimationRequest defaults, java.util.List<String> poseChoices);
+    /**
+     * The settings of an animation export, or null if the user cancelled.
+     *
+     * @param clipSummary what the clip on the timeline is ("walk: 3 keys, 1 s, looping"), or null when it has no keys
+     */
+    AnimationRequest exportAnimation(AnimationRequest defaults, java.util.List<String> poseChoices, String clipSummary);
 
     /** Asks what to do with unsaved changes before {@code action} ("quitting", "opening another project"). */
     SaveChoice unsavedChanges(String documentName, String action);
@@ -47,6 +59,8 @@ public interface Prompts extends Reporter {
         PROJECT("Posegen projects", "posegen"),
         RIG("Rig files (JSON)", "json"),
         POSE("Pose files (JSON)", "json"),
+        CLIP("Clip files (JSON)", "json"),
+        GIF("Animated GIF", "gif"),
         PNG("PNG pictures", "png"),
         FOLDER("Folders");
 
@@ -59,15 +73,30 @@ public interface Prompts extends Reporter {
         }
     }
 
-    /** A PNG export: where and with what. */
-    record PngRequest(Path file, ExportOptions options) {
+    /** A PNG export: where, with what, bounded by the picture or fit around the character. */
+    record PngRequest(Path file, ExportOptions options, FrameView.Bounds bounds) {
+        public PngRequest(Path file, ExportOptions options) {
+            this(file, options, FrameView.Bounds.PICTURE);
+        }
     }
 
     /**
-     * An animation export: folder, file prefix, number of frames, start and target pose (names out
-     * of the choices offered), and what the frames show.
+     * An animation export: the clip on the timeline ({@code clip}) or the in-between of {@code
+     * frames} frames from a start to a target pose (names out of the choices offered); written as
+     * {@code format} to {@code out} (the folder for PNG frames, else the .gif or .png file) with the
+     * file prefix; bounded by the picture or fit; what the frames show.
      */
-    record AnimationRequest(Path folder, String prefix, int frames, String startPose, String targetPose,
-                            ExportOptions options) {
+    record AnimationRequest(Path out, String prefix, int frames, String startPose, String targetPose,
+                            ExportOptions options, boolean clip, AnimationExport.Format format, FrameView.Bounds bounds) {
+        /** PNG frames of an in-between, bounded by the picture. */
+        public AnimationRequest(Path folder, String prefix, int frames, String startPose, String targetPose, ExportOptions options) {
+            this(folder, prefix, frames, startPose, targetPose, options, false, AnimationExport.Format.FRAMES,
+                    FrameView.Bounds.PICTURE);
+        }
+
+        /** The folder of PNG frames (the output, for the other formats). */
+        public Path folder() {
+            return out;
+        }
     }
 }

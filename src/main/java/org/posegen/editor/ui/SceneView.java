@@ -1,7 +1,6 @@
 package org.posegen.editor.ui;
 
 import java.awt.Cursor;
-import java.awt.Graphics;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
 import java.awt.event.MouseWheelEvent;
@@ -46,7 +45,7 @@ public final class SceneView implements ToolContext, SessionListener {
     static final int BRUSH_CIRCLE_COLOR = 0xE6FFFFFF;
 
     private final EditorSession model;
-    private final GlView panel;
+    private final TimedGlPanel panel;
     private final Camera camera = new Camera();
     private final Picker picker = new Picker(5f, 14f);
     private final Ray ray = new Ray();
@@ -63,6 +62,7 @@ public final class SceneView implements ToolContext, SessionListener {
     private boolean showWireframe;
     private boolean showWeights;
     private final HeatMap heatMap = new HeatMap();
+    private final OnionLayers onion = new OnionLayers();
     private int[] uploadedOrder;
     private boolean pictureChanged = true;
     private boolean meshChanged = true;
@@ -81,7 +81,7 @@ public final class SceneView implements ToolContext, SessionListener {
         this.tool = initialTool;
         this.reporter = reporter;
         GLCapabilities caps = new GLCapabilities(GlSupport.profile());
-        panel = new GlView(caps, frameTimes);
+        panel = new TimedGlPanel(caps, frameTimes);
         panel.setFocusable(true);
         panel.addGLEventListener(new Listener());
         Mouse mouse = new Mouse();
@@ -208,6 +208,11 @@ public final class SceneView implements ToolContext, SessionListener {
         return heatMap.update(model);
     }
 
+    /** The onion skin drawn behind the character: what it shows and whether it is shown. */
+    OnionLayers onion() {
+        return onion;
+    }
+
     /** Told when the camera or view settings change (for the status bar). */
     public void addViewListener(Runnable r) {
         viewListeners.add(r);
@@ -304,6 +309,7 @@ public final class SceneView implements ToolContext, SessionListener {
         public void init(GLAutoDrawable d) {
             try {
                 renderer.init(d.getGL());
+                onion.init(d.getGL(), renderer);
                 pictureChanged = true;
                 meshChanged = true;
             } catch (RuntimeException e) {
@@ -327,6 +333,7 @@ public final class SceneView implements ToolContext, SessionListener {
                 }
                 if (meshChanged) {
                     renderer.setMesh(gl, model.mesh());
+                    onion.setMesh(gl, model.mesh());
                     meshChanged = false;
                     uploadedOrder = null;
                 }
@@ -336,6 +343,7 @@ public final class SceneView implements ToolContext, SessionListener {
                     renderer.setTriangleOrder(gl, order);
                     uploadedOrder = order;
                 }
+                onion.update(gl, model, order);
                 boolean fit = model.mode() == Mode.FIT;
                 style.showBones(showBones || fit)
                         .boneSegments(model.display().segments())
@@ -370,6 +378,7 @@ public final class SceneView implements ToolContext, SessionListener {
 
         @Override
         public void dispose(GLAutoDrawable d) {
+            onion.dispose();
             try {
                 renderer.dispose(d.getGL());
             } catch (RuntimeException e) {
@@ -393,23 +402,6 @@ public final class SceneView implements ToolContext, SessionListener {
                 glFailed = true;
                 SwingUtilities.invokeLater(() -> reporter.failed("Draw the picture", e));
             }
-        }
-    }
-
-    /** A GLJPanel that records how long each paint (render, read back and blit) takes. */
-    static final class GlView extends GLJPanel {
-        private final transient FrameTimes times;
-
-        GlView(GLCapabilities caps, FrameTimes times) {
-            super(caps);
-            this.times = times;
-        }
-
-        @Override
-        protected void paintComponent(Graphics g) {
-            long t0 = System.nanoTime();
-            super.paintComponent(g);
-            times.add(System.nanoTime() - t0);
         }
     }
 

@@ -1,6 +1,5 @@
 package org.posegen.editor.ui;
 
-import java.awt.BorderLayout;
 import java.awt.Component;
 import java.awt.GridBagConstraints;
 import java.awt.GridBagLayout;
@@ -12,7 +11,6 @@ import java.util.List;
 import java.util.Locale;
 
 import javax.swing.BorderFactory;
-import javax.swing.JButton;
 import javax.swing.JCheckBox;
 import javax.swing.JComboBox;
 import javax.swing.JComponent;
@@ -21,11 +19,11 @@ import javax.swing.JLabel;
 import javax.swing.JOptionPane;
 import javax.swing.JPanel;
 import javax.swing.JSpinner;
-import javax.swing.JTextField;
 import javax.swing.SpinnerNumberModel;
 import javax.swing.filechooser.FileNameExtensionFilter;
 
 import org.posegen.editor.ExportOptions;
+import org.posegen.frames.FrameView;
 import org.posegen.io.InputException;
 import org.posegen.skeleton.SkeletonException;
 
@@ -110,7 +108,8 @@ public final class SwingPrompts implements Prompts {
     }
 
     @Override
-    public PngRequest exportPng(Path suggestion, ExportOptions defaults, int pictureWidth, int pictureHeight) {
+    public PngRequest exportPng(Path suggestion, ExportOptions defaults, FrameView.Bounds boundsDefault, int[] pictureSize,
+                                int[] fitSize) {
         JFileChooser fc = chooser("Export PNG", FileKind.PNG);
         if (suggestion != null) {
             fc.setSelectedFile(suggestion.toFile());
@@ -119,19 +118,26 @@ public final class SwingPrompts implements Prompts {
         JSpinner scaleSpinner = new JSpinner(scale);
         JCheckBox bones = new JCheckBox("Draw bones", defaults.bones());
         JCheckBox wire = new JCheckBox("Draw wireframe", defaults.wireframe());
+        JComboBox<String> bounds = new JComboBox<>(new String[]{"picture", "fit"});
+        bounds.setName("png.bounds");
+        bounds.setSelectedIndex(boundsDefault == FrameView.Bounds.FIT ? 1 : 0);
+        bounds.setToolTipText("picture: the picture's size; fit: grown around the posed character, so nothing is cut off");
         JLabel size = new JLabel();
         Runnable updateSize = () -> {
             double s = scale.getNumber().doubleValue();
-            size.setText(Math.round(pictureWidth * s) + " x " + Math.round(pictureHeight * s) + " px");
+            int[] wh = bounds.getSelectedIndex() == 1 ? fitSize : pictureSize;
+            size.setText(Math.round(wh[0] * s) + " x " + Math.round(wh[1] * s) + " px");
         };
         updateSize.run();
         scaleSpinner.addChangeListener(e -> updateSize.run());
+        bounds.addActionListener(e -> updateSize.run());
         JPanel acc = form();
-        row(acc, 0, "Scale", scaleSpinner);
-        row(acc, 1, "Size", size);
-        row(acc, 2, null, bones);
-        row(acc, 3, null, wire);
-        row(acc, 4, null, new JLabel("Transparent background"));
+        row(acc, 0, "Bounds", bounds);
+        row(acc, 1, "Scale", scaleSpinner);
+        row(acc, 2, "Size", size);
+        row(acc, 3, null, bones);
+        row(acc, 4, null, wire);
+        row(acc, 5, null, new JLabel("Transparent background"));
         acc.setBorder(BorderFactory.createTitledBorder("Options"));
         fc.setAccessory(acc);
         while (true) {
@@ -141,79 +147,15 @@ public final class SwingPrompts implements Prompts {
             Path p = withExtension(fc.getSelectedFile().toPath(), FileKind.PNG);
             if (!Files.exists(p) || confirm("Export PNG", p.getFileName() + " exists. Replace it?")) {
                 remember(fc);
-                return new PngRequest(p, new ExportOptions(scale.getNumber().doubleValue(), bones.isSelected(), wire.isSelected()));
+                return new PngRequest(p, new ExportOptions(scale.getNumber().doubleValue(), bones.isSelected(), wire.isSelected()),
+                        bounds.getSelectedIndex() == 1 ? FrameView.Bounds.FIT : FrameView.Bounds.PICTURE);
             }
         }
     }
 
     @Override
-    public AnimationRequest exportAnimation(AnimationRequest d, List<String> poseChoices) {
-        JTextField folder = new JTextField(d.folder() == null ? "" : d.folder().toString(), 28);
-        JButton browse = new JButton("Browse…");
-        browse.addActionListener(e -> {
-            JFileChooser fc = chooser("Folder for the frames", FileKind.FOLDER);
-            if (!folder.getText().isBlank()) {
-                fc.setCurrentDirectory(new File(folder.getText()));
-            }
-            if (fc.showDialog(parent, "Choose") == JFileChooser.APPROVE_OPTION && fc.getSelectedFile() != null) {
-                folder.setText(fc.getSelectedFile().getPath());
-            }
-        });
-        JPanel folderRow = new JPanel(new BorderLayout(4, 0));
-        folderRow.add(folder, BorderLayout.CENTER);
-        folderRow.add(browse, BorderLayout.EAST);
-        JTextField prefix = new JTextField(d.prefix(), 12);
-        JSpinner frames = new JSpinner(new SpinnerNumberModel(d.frames(), 2, 10000, 1));
-        JComboBox<String> start = new JComboBox<>(poseChoices.toArray(new String[0]));
-        start.setSelectedItem(d.startPose());
-        JComboBox<String> target = new JComboBox<>(poseChoices.toArray(new String[0]));
-        target.setSelectedItem(d.targetPose());
-        JSpinner scale = new JSpinner(new SpinnerNumberModel(d.options().scale(), 0.1, ExportOptions.MAX_SCALE, 0.25));
-        JCheckBox bones = new JCheckBox("Draw bones", d.options().bones());
-        JCheckBox wire = new JCheckBox("Draw wireframe", d.options().wireframe());
-        JLabel names = new JLabel();
-        Runnable updateNames = () -> {
-            int n = ((Number) frames.getValue()).intValue();
-            names.setText("<html><small>" + org.posegen.editor.Exports.frameName(prefix.getText().strip(), 1, n)
-                    + " … " + org.posegen.editor.Exports.frameName(prefix.getText().strip(), n, n) + "</small></html>");
-        };
-        updateNames.run();
-        frames.addChangeListener(e -> updateNames.run());
-        prefix.getDocument().addDocumentListener(new javax.swing.event.DocumentListener() {
-            public void insertUpdate(javax.swing.event.DocumentEvent e) { updateNames.run(); }
-            public void removeUpdate(javax.swing.event.DocumentEvent e) { updateNames.run(); }
-            public void changedUpdate(javax.swing.event.DocumentEvent e) { updateNames.run(); }
-        });
-        JPanel p = form();
-        row(p, 0, "Folder", folderRow);
-        row(p, 1, "File prefix", prefix);
-        row(p, 2, "Frames", frames);
-        row(p, 3, null, names);
-        row(p, 4, "Start pose", start);
-        row(p, 5, "Target pose", target);
-        row(p, 6, "Scale", scale);
-        row(p, 7, null, bones);
-        row(p, 8, null, wire);
-        while (true) {
-            int r = JOptionPane.showConfirmDialog(parent, p, "Export animation", JOptionPane.OK_CANCEL_OPTION,
-                    JOptionPane.PLAIN_MESSAGE);
-            if (r != JOptionPane.OK_OPTION) {
-                return null;
-            }
-            String problem = null;
-            if (folder.getText().isBlank()) {
-                problem = "Choose a folder for the frames.";
-            } else if (prefix.getText().isBlank() || prefix.getText().contains("/") || prefix.getText().contains("\\")) {
-                problem = "The file prefix must be a plain name, such as \"frame\".";
-            }
-            if (problem != null) {
-                JOptionPane.showMessageDialog(parent, problem, "Export animation", JOptionPane.WARNING_MESSAGE);
-                continue;
-            }
-            return new AnimationRequest(Path.of(folder.getText().strip()), prefix.getText().strip(),
-                    ((Number) frames.getValue()).intValue(), (String) start.getSelectedItem(), (String) target.getSelectedItem(),
-                    new ExportOptions(((Number) scale.getValue()).doubleValue(), bones.isSelected(), wire.isSelected()));
-        }
+    public AnimationRequest exportAnimation(AnimationRequest d, List<String> poseChoices, String clipSummary) {
+        return AnimationExportDialog.ask(parent, d, poseChoices, clipSummary);
     }
 
     @Override
@@ -274,11 +216,11 @@ public final class SwingPrompts implements Prompts {
         return p.resolveSibling(p.getFileName() + "." + kind.extensions[0]);
     }
 
-    private static JPanel form() {
+    static JPanel form() {
         return new JPanel(new GridBagLayout());
     }
 
-    private static void row(JPanel p, int y, String label, JComponent field) {
+    static void row(JPanel p, int y, String label, JComponent field) {
         GridBagConstraints c = new GridBagConstraints();
         c.gridy = y;
         c.insets = new Insets(3, 4, 3, 4);

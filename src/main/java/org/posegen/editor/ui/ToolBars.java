@@ -63,6 +63,7 @@ final class ToolBars {
         t.add(bigToggleButton(actions.tools().get(c.rotateCcwTool), Icons.Kind.ROTATE_CCW));
         t.add(bigToggleButton(actions.tools().get(c.rotateCwTool), Icons.Kind.ROTATE_CW));
         t.add(bigToggleButton(actions.tools().get(c.moveTool), Icons.Kind.MOVE));
+        t.add(bigToggleButton(actions.tools().get(c.ikTool), Icons.Kind.IK));
         t.add(bigToggleButton(actions.tools().get(c.brushTool), Icons.Kind.BRUSH));
         t.addSeparator();
         JLabel l = new JLabel("Step");

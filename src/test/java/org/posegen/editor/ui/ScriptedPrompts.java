@@ -7,6 +7,7 @@ import java.util.Deque;
 import java.util.List;
 
 import org.posegen.editor.ExportOptions;
+import org.posegen.frames.FrameView;
 
 /** Prompts answered by the test: each question takes the next queued answer; failures are recorded. */
 final class ScriptedPrompts implements Prompts {
@@ -15,6 +16,8 @@ final class ScriptedPrompts implements Prompts {
     final List<String> messages = new ArrayList<>();
     /** Where each file question started: the open dialog's folder, the suggested file, the animation's folder. */
     final List<Path> offered = new ArrayList<>();
+    /** The bounds each export dialog preselected. */
+    final List<FrameView.Bounds> offeredBounds = new ArrayList<>();
 
     ScriptedPrompts answer(Object a) {
         answers.add(a);
@@ -58,14 +61,16 @@ final class ScriptedPrompts implements Prompts {
     }
 
     @Override
-    public PngRequest exportPng(Path suggestion, ExportOptions defaults, int w, int h) {
+    public PngRequest exportPng(Path suggestion, ExportOptions defaults, FrameView.Bounds bounds, int[] pictureSize, int[] fitSize) {
         offered.add(suggestion);
+        offeredBounds.add(bounds);
         return (PngRequest) next("export PNG");
     }
 
     @Override
-    public AnimationRequest exportAnimation(AnimationRequest defaults, List<String> poseChoices) {
+    public AnimationRequest exportAnimation(AnimationRequest defaults, List<String> poseChoices, String clipSummary) {
         offered.add(defaults.folder());
+        offeredBounds.add(defaults.bounds());
         return (AnimationRequest) next("export animation " + poseChoices);
     }
 
