@@ -94,6 +94,7 @@ public final class EditorApp {
         if (o.benchFrames() > 0) {
             EditorBenchmark.Result r = EditorBenchmark.run(window.get(), o.benchFrames());
             System.out.println(r.report());
+            System.out.println(PlaybackBenchmark.run(window.get(), o.benchFrames()).report());
             onEdt(() -> window.get().dispose());
         }
         try {
