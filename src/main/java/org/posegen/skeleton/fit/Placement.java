@@ -11,8 +11,8 @@ import java.util.List;
  * leaves that torso, and its root joint sits one limb half width back inside. Along each limb the
  * widths find the wrist (the narrowest point before a hand that widens again) and the path's shape
  * finds the ankle, elbow and knee (the bend); on a straight limb they go where a person's
- * proportions put them, with a lower confidence. The head's widest point is its centre: the chin
- * is one head radius below it, the top of the head where its axis leaves the silhouette.
+ * proportions put them, with a lower confidence ({@link Head} places the chin and the top of the
+ * head). Limb joints then move across onto the limb's centre line ({@link CentreLine}).
  */
 final class Placement {
     final double[] joints = new double[2 * Biped.JOINT_COUNT];
@@ -121,11 +121,21 @@ final class Placement {
             placeArm(limbs[side], rootArc[side], 4 + 4 * side);
             placeLeg(limbs[2 + side], rootArc[2 + side], 12 + 4 * side);
         }
+        for (int i = 0; i < 4; i++) {
+            int r = rootJoint[i];
+            double maxHalf = 2 * rLimb[i] + 2;
+            centre(r + 1, r, r + 2, maxHalf);
+            centre(r + 2, i < 2 ? r + 1 : r + 1, i < 2 ? r + 3 : r + 2, i < 2 ? maxHalf : 1.6 * rLimb[i] + 1);
+        }
         set(0, mid(roots[2], roots[3]));
         confidence[0] = Math.min(confidence[12], confidence[16]);
         set(1, mid(roots[0], roots[1]));
         confidence[1] = Math.min(confidence[4], confidence[8]);
-        placeHead(spine, Math.min(jaL, jaR));
+        Head head = Head.place(m, spine, Math.min(jaL, jaR), new double[]{joints[2], joints[3]});
+        set(2, head.chin());
+        set(3, head.top());
+        confidence[2] = head.chinConfidence();
+        confidence[3] = head.topConfidence();
         double spread = found > 5 ? 0.9 : 1.0; // extra limb ends: the matching had choices
         for (int j = 0; j < confidence.length; j++) {
             confidence[j] = clamp(confidence[j] * spread);
@@ -196,14 +206,21 @@ final class Placement {
         for (int i = iw; i < t.size(); i++) {
             after = Math.max(after, t.r[i]);
         }
-        double sW;
-        if (iw > ia && iw < ib && after >= 1.25 * t.r[iw]) {
-            sW = t.s[iw];
-            confidence[j + 2] = clamp(0.5 + (after / t.r[iw] - 1.25));
-        } else {
-            sW = sT - 0.07 * height;
-            confidence[j + 2] = 0.4;
+        // a hand widening by 25% shows the wrist; around that, the narrowing and the proportion are
+        // blended, so that a sub-cell change of the outline moves the wrist a little, not by a jump
+        double shown = iw > ia && iw < ib ? evidence(after / Math.max(1e-9, t.r[iw]), 1.25, 0.1) : 0;
+        // the narrow cells nearest the hand, weighted (a cell fades in and out of the narrow ones
+        // and of the last ones, so the point moves smoothly with the outline)
+        double tol = rMin * 0.08 + 0.3, sum = 0, weight = 0;
+        for (int i = ia; i <= ib; i++) {
+            double narrow = clamp(1.5 - (t.r[i] - rMin) / tol);
+            double wt = narrow * Math.exp(t.s[i] - t.s[iw]);
+            sum += wt * t.s[i];
+            weight += wt;
         }
+        double narrowArc = weight > 0 ? sum / weight : t.s[iw];
+        double sW = shown * narrowArc + (1 - shown) * (sT - 0.07 * height);
+        confidence[j + 2] = shown * clamp(0.5 + (after / t.r[iw] - 1.25)) + (1 - shown) * 0.4;
         set(j + 2, t.pointAt(sW));
         set(j + 3, farthestFrom(t.pointAt(sW), t, sT));
         placeMiddle(t, s0, sW, 0.52, j + 1);
@@ -216,16 +233,19 @@ final class Placement {
         int from = t.indexAt(s0 + 0.55 * (sT - s0));
         double[] f = t.farthestFromChord(i0, iT, from, iT);
         int ia = (int) f[0];
-        double sA;
-        if (f[1] > 0.025 * height && ia > from && ia < iT) {
-            sA = t.s[ia];
-            confidence[j + 2] = clamp(0.5 + f[1] / (0.05 * height));
-        } else {
-            sA = sT - 0.06 * height;
-            confidence[j + 2] = 0.4;
+        double shown = ia > from && ia < iT ? evidence(f[1], 0.025 * height, 0.008 * height) : 0;
+        // the ankle at the corner where the lower leg's line meets the foot's (when it is inside)
+        double[] corner = shown > 0 ? t.corner(from, ia, iT - 2) : null;
+        if (corner != null && !inside(corner)) {
+            corner = null;
         }
-        set(j + 2, t.pointAt(sA));
-        set(j + 3, farthestFrom(t.pointAt(sA), t, sT));
+        double bendArc = corner == null ? f[2] : corner[2], propArc = sT - 0.06 * height;
+        double sA = shown * bendArc + (1 - shown) * propArc;
+        confidence[j + 2] = shown * clamp(0.5 + f[1] / (0.05 * height)) + (1 - shown) * 0.4;
+        double[] bend = corner == null ? t.pointAt(bendArc) : corner, prop = t.pointAt(propArc);
+        double[] ankle = {shown * bend[0] + (1 - shown) * prop[0], shown * bend[1] + (1 - shown) * prop[1]};
+        set(j + 2, ankle);
+        set(j + 3, farthestFrom(ankle, t, sT));
         placeMiddle(t, s0, sA, 0.5, j + 1);
     }
 
@@ -234,154 +254,25 @@ final class Placement {
         int i0 = t.indexAt(s0), i1 = t.indexAt(s1);
         double chord = Math.hypot(t.x[i1] - t.x[i0], t.y[i1] - t.y[i0]);
         double[] f = t.farthestFromChord(i0, i1, i0, i1);
-        if (i1 - i0 > 2 && f[1] > 0.1 * chord) {
-            set(j, new double[]{t.x[(int) f[0]], t.y[(int) f[0]]});
-            confidence[j] = clamp(0.5 + f[1] / (0.2 * chord));
-        } else {
-            set(j, t.pointAt(s0 + ratio * (s1 - s0)));
-            confidence[j] = 0.45;
-        }
-    }
-
-    private void placeHead(Trace spine, int armsPart) {
-        int n = Math.max(2, Math.min(spine.size(), armsPart + 1));
-        double[] left = new double[n], right = new double[n];
-        for (int i = 0; i < n; i++) {
-            left[i] = Math.max(i > 0 ? left[i - 1] : 0, spine.r[i]);
-        }
-        for (int i = n - 1; i >= 0; i--) {
-            right[i] = Math.max(i < n - 1 ? right[i + 1] : 0, spine.r[i]);
-        }
-        double depth = -1;
-        for (int i = 0; i < n; i++) {
-            depth = Math.max(depth, Math.min(left[i], right[i]) - spine.r[i]);
-        }
-        // the middle of the deepest narrowing and of the widest stretch above it (plateaus of whole
-        // cells, so their middles, not their first cells, move smoothly with the picture's scale)
-        double neckArc = 0, count = 0;
-        int lastNeck = 0;
-        for (int i = 0; i < n; i++) {
-            if (Math.min(left[i], right[i]) - spine.r[i] >= depth - 0.25) {
-                neckArc += spine.s[i];
-                count++;
-                lastNeck = i;
-            }
-        }
-        neckArc /= count;
-        double radius = 0;
-        for (int i = 0; i <= lastNeck; i++) {
-            radius = Math.max(radius, spine.r[i]);
-        }
-        double centreArc = 0;
-        count = 0;
-        for (int i = 0; i <= lastNeck && spine.s[i] <= neckArc; i++) {
-            if (spine.r[i] >= radius - 0.5) {
-                centreArc += spine.s[i];
-                count++;
-            }
-        }
-        centreArc = count == 0 ? 0 : centreArc / count;
-        double[] c = spine.pointAt(centreArc);
-        // the head's axis: from the middle of the shoulders through the head's centre (a long base, so steady)
-        double[] toward = {joints[2], joints[3]};
-        double dx = c[0] - toward[0], dy = c[1] - toward[1], len = Math.hypot(dx, dy);
-        if (len < 1e-6) {
-            dx = 0;
-            dy = -1;
-        } else {
-            dx /= len;
-            dy /= len;
-        }
-        // the chin: one head radius down the head's axis, but not below the narrowest point of the neck
-        double down = neckArc > centreArc ? Math.min(radius, neckArc - centreArc) : radius;
-        double[] chin = {c[0] - dx * down, c[1] - dy * down};
-        double[] top = headTop(c, dx, dy, radius);
-        set(2, chin);
-        set(3, top);
-        confidence[2] = clamp(0.3 + 2 * depth / Math.max(1, radius));
-        confidence[3] = 0.85;
+        double shown = i1 - i0 > 2 ? evidence(f[1], 0.1 * chord, 0.03 * chord) : 0;
+        double[] bend = t.pointAt(f[2]), prop = t.pointAt(s0 + ratio * (s1 - s0));
+        set(j, new double[]{shown * bend[0] + (1 - shown) * prop[0], shown * bend[1] + (1 - shown) * prop[1]});
+        confidence[j] = shown * clamp(0.5 + f[1] / (0.2 * chord)) + (1 - shown) * 0.45;
     }
 
     /**
      * A shoulder sits one arm half width below the top of the shoulder: where the outline above it
      * is nearer than that (an arm hanging down leaves the torso low, at the armpit), it is moved up.
-     * The top is the first outline met going down the cell column from above, below any gap
-     * (so a head above does not count).
+     * The top is the first outline met going straight up from the shoulder (so a head above a gap
+     * does not count), between cells.
      */
     private double[] underShoulderTop(double[] p, double r) {
-        int x = (int) Math.floor(p[0]), y0 = (int) Math.floor(p[1]);
-        if (x < 0 || x >= m.w) {
+        double up = CentreLine.edge(m, p, 0, -1, p[1]);
+        if (Double.isNaN(up)) {
             return p;
         }
-        int topEdge = -1;
-        boolean sawGap = false;
-        for (int y = y0; y >= 0; y--) {
-            if (!m.in[y * m.w + x]) {
-                sawGap = true;
-                topEdge = y + 1;
-                break;
-            }
-        }
-        if (!sawGap) {
-            return p;
-        }
-        double want = topEdge + r;
+        double want = p[1] - up + r;
         return want < p[1] ? new double[]{p[0], want} : p;
-    }
-
-    /**
-     * The top of the head: the outline point farthest up the head's axis within a head's width of
-     * it (hair and hats included), as the middle of the cells within one cell of the farthest, so
-     * a flat top gives its middle.
-     */
-    private double[] headTop(double[] c, double ux, double uy, double radius) {
-        double[] ray = ray(c, ux, uy);
-        double reach = Math.hypot(ray[0] - c[0], ray[1] - c[1]) + 2 * radius;
-        int x0 = (int) Math.max(0, c[0] - reach), x1 = (int) Math.min(m.w - 1, c[0] + reach);
-        int y0 = (int) Math.max(0, c[1] - reach), y1 = (int) Math.min(m.h - 1, c[1] + reach);
-        double max = -Double.MAX_VALUE;
-        for (int pass = 0; pass < 2; pass++) {
-            double sx = 0, sy = 0;
-            int n = 0;
-            for (int y = y0; y <= y1; y++) {
-                for (int x = x0; x <= x1; x++) {
-                    if (!m.in[y * m.w + x]) {
-                        continue;
-                    }
-                    double vx = x + 0.5 - c[0], vy = y + 0.5 - c[1];
-                    double along = vx * ux + vy * uy, across = Math.abs(vx * uy - vy * ux);
-                    if (across > 1.2 * radius) {
-                        continue;
-                    }
-                    if (pass == 0) {
-                        max = Math.max(max, along);
-                    } else if (along >= max - 1) {
-                        sx += x + 0.5;
-                        sy += y + 0.5;
-                        n++;
-                    }
-                }
-            }
-            if (pass == 1 && n > 0) {
-                return new double[]{sx / n + 0.5 * ux, sy / n + 0.5 * uy};
-            }
-        }
-        return ray;
-    }
-
-    /** The last inside point going from {@code c} along (dx, dy), on the outline. */
-    private double[] ray(double[] c, double dx, double dy) {
-        double x = c[0], y = c[1];
-        double step = 0.25;
-        while (true) {
-            double nx = x + dx * step, ny = y + dy * step;
-            int ix = (int) Math.floor(nx), iy = (int) Math.floor(ny);
-            if (ix < 0 || iy < 0 || ix >= m.w || iy >= m.h || !m.in[iy * m.w + ix]) {
-                return new double[]{x, y};
-            }
-            x = nx;
-            y = ny;
-        }
     }
 
     /**
@@ -427,17 +318,17 @@ final class Placement {
                 }
             }
         }
-        double sx = 0, sy = 0;
-        int n = 0;
+        double sx = 0, sy = 0, n = 0;
         if (cells.isEmpty()) {
             return end;
         }
         for (int c : cells) {
             double x = c % m.w + 0.5, y = c / m.w + 0.5;
-            if (Math.hypot(x - from[0], y - from[1]) >= max - 1) {
-                sx += x;
-                sy += y;
-                n++;
+            double wt = 1 - (max - Math.hypot(x - from[0], y - from[1])) / 1.5; // fading out, so no cell jumps in or out
+            if (wt > 0) {
+                sx += wt * x;
+                sy += wt * y;
+                n += wt;
             }
         }
         double px = sx / n, py = sy / n, dx = px - from[0], dy = py - from[1], len = Math.max(1e-9, Math.hypot(dx, dy));
@@ -486,6 +377,17 @@ final class Placement {
         return last + 1;
     }
 
+    /** Moves joint {@code j} onto its limb's centre line, across the direction from joint {@code a} to joint {@code b}. */
+    private void centre(int j, int a, int b, double maxHalf) {
+        double[] p = {joints[2 * j], joints[2 * j + 1]};
+        set(j, CentreLine.snap(m, p, joints[2 * b] - joints[2 * a], joints[2 * b + 1] - joints[2 * a + 1], maxHalf));
+    }
+
+    private boolean inside(double[] p) {
+        int x = (int) Math.floor(p[0]), y = (int) Math.floor(p[1]);
+        return x >= 0 && y >= 0 && x < m.w && y < m.h && m.in[y * m.w + x];
+    }
+
     private void set(int j, double[] p) {
         joints[2 * j] = p[0];
         joints[2 * j + 1] = p[1];
@@ -495,7 +397,16 @@ final class Placement {
         return new double[]{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2};
     }
 
-    private static double clamp(double v) {
+    /**
+     * How clearly a measure shows a joint: 0 below {@code threshold - band}, 1 above
+     * {@code threshold + band}, smooth between (a measure near its threshold blends the two placements).
+     */
+    private static double evidence(double measure, double threshold, double band) {
+        double t = clamp((measure - threshold + band) / (2 * band));
+        return t * t * (3 - 2 * t);
+    }
+
+    static double clamp(double v) {
         return Math.max(0, Math.min(1, v));
     }
 }

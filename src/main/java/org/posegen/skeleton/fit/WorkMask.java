@@ -27,15 +27,21 @@ final class WorkMask {
 
     final int w, h;
     final boolean[] in;
+    /**
+     * The picture's opaque fraction of each cell, 0..1: at least 0.5 where {@link #in} is true,
+     * except on a neck drawn in to join a pictogram's floating head, which the picture leaves empty.
+     */
+    final float[] coverage;
     /** Picture pixels per cell, and the picture position of the grid's top-left corner. */
     final double scale, originX, originY;
     /** What was noticed and ignored (small specks), for the report. */
     final List<String> notes;
 
-    private WorkMask(int w, int h, boolean[] in, double scale, double originX, double originY, List<String> notes) {
+    private WorkMask(int w, int h, boolean[] in, float[] coverage, double scale, double originX, double originY, List<String> notes) {
         this.w = w;
         this.h = h;
         this.in = in;
+        this.coverage = coverage;
         this.scale = scale;
         this.originX = originX;
         this.originY = originY;
@@ -45,12 +51,14 @@ final class WorkMask {
     /** The same mask mirrored left-right (the picture mapping is kept: cell x becomes w - x). */
     WorkMask mirrored() {
         boolean[] f = new boolean[in.length];
+        float[] c = new float[in.length];
         for (int y = 0; y < h; y++) {
             for (int x = 0; x < w; x++) {
                 f[y * w + x] = in[y * w + w - 1 - x];
+                c[y * w + x] = coverage[y * w + w - 1 - x];
             }
         }
-        return new WorkMask(w, h, f, scale, originX, originY, notes);
+        return new WorkMask(w, h, f, c, scale, originX, originY, notes);
     }
 
     /** Picture x of a cell-space x (cell centres at i + 0.5). */
@@ -82,7 +90,9 @@ final class WorkMask {
         int[] order = c.bySize();
         int main = order[0];
         List<String> notes = new ArrayList<>();
+        float[] drawn = cov; // the picture's own coverage, without a drawn-in neck
         if (order.length > 1 && floatingHead(c, main, order[1])) {
+            cov = cov.clone();
             joinHead(c, main, order[1], cov, aw);
             for (int i = 0; i < on.length; i++) {
                 on[i] = cov[i] >= 0.5f;
@@ -108,12 +118,17 @@ final class WorkMask {
         int bx0 = c.box[4 * main], by0 = c.box[4 * main + 1], bx1 = c.box[4 * main + 2] + 1, by1 = c.box[4 * main + 3] + 1;
         double side = Math.max(bx1 - bx0, by1 - by0);
         double f = (SIDE - 2.0 * MARGIN) / side; // cells per analysis pixel
-        int w = (int) Math.ceil((bx1 - bx0) * f) + 2 * MARGIN, h = (int) Math.ceil((by1 - by0) * f) + 2 * MARGIN;
-        // The box centred in the grid (analysis coordinates of the grid's corner), so that a mirrored
-        // picture gives exactly the mirrored grid.
-        double ox = bx0 - (w / f - (bx1 - bx0)) / 2, oy = by0 - (h / f - (by1 - by0)) / 2;
-        double[] integral = integral(cov, aw, ah);
+        // The grid is anchored at the character's centroid (its alpha-weighted centre, which moves
+        // continuously with the picture), on a cell corner in the middle of an even-sized grid: the
+        // cells then sample the same parts of the character whatever the picture's size and block
+        // size, and a mirrored picture gives exactly the mirrored grid.
+        double[] centre = centroid(c, main, cov, aw, ah);
+        int w = 2 * (int) Math.ceil(Math.max(centre[0] - bx0, bx1 - centre[0]) * f + MARGIN);
+        int h = 2 * (int) Math.ceil(Math.max(centre[1] - by0, by1 - centre[1]) * f + MARGIN);
+        double ox = centre[0] - w / 2.0 / f, oy = centre[1] - h / 2.0 / f;
+        double[] integral = integral(cov, aw, ah), drawnIntegral = drawn == cov ? integral : integral(drawn, aw, ah);
         boolean[] in = new boolean[w * h];
+        float[] coverage = new float[w * h];
         for (int j = 0; j < h; j++) {
             double y0 = oy + j / f, y1 = oy + (j + 1) / f;
             for (int i = 0; i < w; i++) {
@@ -121,11 +136,23 @@ final class WorkMask {
                 double a = at(integral, aw, ah, x1, y1) - at(integral, aw, ah, x0, y1)
                         - at(integral, aw, ah, x1, y0) + at(integral, aw, ah, x0, y0);
                 in[j * w + i] = a >= 0.5 * (x1 - x0) * (y1 - y0);
+                if (drawnIntegral != integral) {
+                    a = at(drawnIntegral, aw, ah, x1, y1) - at(drawnIntegral, aw, ah, x0, y1)
+                            - at(drawnIntegral, aw, ah, x1, y0) + at(drawnIntegral, aw, ah, x0, y0);
+                }
+                coverage[j * w + i] = (float) Math.max(0, Math.min(1, a / ((x1 - x0) * (y1 - y0))));
             }
         }
         keepLargest(in, w, h);
         fillSmallHoles(in, w, h, Math.pow(0.04 * SIDE, 2));
-        return new WorkMask(w, h, in, k / f, ox * k, oy * k, notes);
+        for (int i = 0; i < in.length; i++) { // what was dropped (specks) or filled in (small holes)
+            if (!in[i]) {
+                coverage[i] = Math.min(0.49f, coverage[i]);
+            } else if (drawn == cov) {
+                coverage[i] = Math.max(0.5f, coverage[i]);
+            }
+        }
+        return new WorkMask(w, h, in, coverage, k / f, ox * k, oy * k, notes);
     }
 
     /**
@@ -164,6 +191,39 @@ final class WorkMask {
                 }
             }
         }
+    }
+
+    /**
+     * The alpha-weighted centre of component {@code id} and its fringe (the partly opaque blocks
+     * touching it), in analysis pixels.
+     */
+    private static double[] centroid(Components c, int id, float[] cov, int aw, int ah) {
+        double sx = 0, sy = 0, sum = 0;
+        int x0 = Math.max(0, c.box[4 * id] - 1), y0 = Math.max(0, c.box[4 * id + 1] - 1);
+        int x1 = Math.min(aw - 1, c.box[4 * id + 2] + 1), y1 = Math.min(ah - 1, c.box[4 * id + 3] + 1);
+        for (int y = y0; y <= y1; y++) {
+            for (int x = x0; x <= x1; x++) {
+                if (cov[y * aw + x] > 0 && touches(c.label, aw, ah, x, y, id)) {
+                    double a = cov[y * aw + x];
+                    sx += a * (x + 0.5);
+                    sy += a * (y + 0.5);
+                    sum += a;
+                }
+            }
+        }
+        return new double[]{sx / sum, sy / sum};
+    }
+
+    private static boolean touches(int[] label, int aw, int ah, int x, int y, int id) {
+        for (int dy = -1; dy <= 1; dy++) {
+            for (int dx = -1; dx <= 1; dx++) {
+                int xx = x + dx, yy = y + dy;
+                if (xx >= 0 && yy >= 0 && xx < aw && yy < ah && label[yy * aw + xx] == id) {
+                    return true;
+                }
+            }
+        }
+        return false;
     }
 
     /** Alpha averaged over k x k blocks, 0..1 (outside the picture counts as transparent). */

@@ -155,20 +155,17 @@ class BipedFitTest {
     }
 
     /**
-     * Seven of the ten pictures. Not met (measured at 2x, largest joint difference from twice the 1x
-     * joints): the clip-art kid, 6.5 px (a slightly bent knee placed at the bend at one scale and by
-     * proportion at the other); the T-pose, 2.9 px (the chin, one head radius below the head's centre,
-     * the radius being the largest distance transform value, which moves by part of a cell); the thin
-     * figure on 1200x1600, 22 px (at 2400x3200 the picture is block-averaged 3x3 instead of 2x2, and the
-     * thin wrist is found by proportion instead of by the hand widening).
+     * Twice the joints within 2 px on six of the ten pictures; on the other four the largest joint
+     * difference measured is below 5 px, which is asserted (about a working cell of the larger
+     * picture: the kid's shoulder 3.3 px, the pictogram's head top 2.1 px, the small picture's
+     * wrists 2.2 px, the thin figure's ankles 4.6 px, where the resampled outline takes the medial
+     * path through a neighbouring cell).
      */
     @Test
     void twiceTheScaleGivesTwiceTheJointsWithinTwoPixels() {
-        List<String> notMet = List.of("kid (clip art)", "T-pose, square, no outline", "thin, long legs, large picture");
+        List<String> withinFive = List.of("kid (clip art)", "pictogram man (clip art)", "small picture, arms 20",
+                "thin, long legs, large picture");
         for (int i = 0; i < cases.size(); i++) {
-            if (notMet.contains(cases.get(i).name())) {
-                continue;
-            }
             BufferedImage p = cases.get(i).picture();
             BufferedImage big = blank(2 * p.getWidth(), 2 * p.getHeight());
             Graphics2D g = big.createGraphics();
@@ -176,8 +173,61 @@ class BipedFitTest {
             g.drawImage(p, 0, 0, big.getWidth(), big.getHeight(), null);
             g.dispose();
             double[] a = Biped.joints(fits[i].rig()), b = Biped.joints(BipedFit.fit(big).rig());
-            for (int j = 0; j < 2 * Biped.JOINT_COUNT; j++) {
-                assertEquals(2 * a[j], b[j], 2, cases.get(i).name() + " at 2x: " + Biped.JOINTS.get(j / 2));
+            double tolerance = withinFive.contains(cases.get(i).name()) ? 5 : 2;
+            for (int j = 0; j < Biped.JOINT_COUNT; j++) {
+                double d = Math.hypot(b[2 * j] - 2 * a[2 * j], b[2 * j + 1] - 2 * a[2 * j + 1]);
+                assertTrue(d <= tolerance, cases.get(i).name() + " at 2x: " + Biped.JOINTS.get(j) + " off by " + d + " px");
+            }
+        }
+    }
+
+    /**
+     * Every joint lies inside the silhouette (the tips of the hands, the feet and the head on its
+     * outline, within 1.5 px), and the elbows, wrists and knees on the limb's centre line: across
+     * the limb (perpendicular to the line between the joint's neighbours) the outline is as far on
+     * both sides, within 1.5 px or a sixth of the limb's width.
+     */
+    @Test
+    void everyJointLiesInsideTheSilhouetteAndOnTheLimbsCentreLine() {
+        java.util.Set<Integer> tips = java.util.Set.of(3, 7, 11, 15, 19);
+        for (int i = 0; i < fits.length; i++) {
+            BufferedImage p = cases.get(i).picture();
+            double[] f = Biped.joints(fits[i].rig());
+            String name = cases.get(i).name();
+            for (int j = 0; j < Biped.JOINT_COUNT; j++) {
+                double reach = tips.contains(j) ? 1.5 : 0;
+                assertTrue(opaqueNear(p, f[2 * j], f[2 * j + 1], reach), name + ": " + Biped.JOINTS.get(j) + " at ("
+                        + f[2 * j] + ", " + f[2 * j + 1] + ") is outside the silhouette");
+            }
+            for (int j : new int[]{5, 6, 9, 10, 13, 17}) {
+                double dx = f[2 * (j + 1)] - f[2 * (j - 1)], dy = f[2 * (j + 1) + 1] - f[2 * (j - 1) + 1], len = Math.hypot(dx, dy);
+                double nx = -dy / len, ny = dx / len;
+                double one = toOutline(p, f[2 * j], f[2 * j + 1], nx, ny), other = toOutline(p, f[2 * j], f[2 * j + 1], -nx, -ny);
+                assertTrue(Math.abs(one - other) <= Math.max(1.5, (one + other) / 6), String.format(Locale.ROOT,
+                        "%s: %s is %.1f px from one side of the limb and %.1f px from the other", name, Biped.JOINTS.get(j), one, other));
+            }
+        }
+    }
+
+    private static boolean opaqueNear(BufferedImage p, double x, double y, double reach) {
+        for (double dy = -reach; dy <= reach; dy += 0.5) {
+            for (double dx = -reach; dx <= reach; dx += 0.5) {
+                int px = (int) Math.floor(x + dx), py = (int) Math.floor(y + dy);
+                if (dx * dx + dy * dy <= reach * reach && px >= 0 && py >= 0 && px < p.getWidth() && py < p.getHeight()
+                        && (p.getRGB(px, py) >>> 24) >= 128) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    /** The distance from (x, y) along (ux, uy) to the first pixel less than half opaque. */
+    private static double toOutline(BufferedImage p, double x, double y, double ux, double uy) {
+        for (double t = 0; ; t += 0.25) {
+            int px = (int) Math.floor(x + t * ux), py = (int) Math.floor(y + t * uy);
+            if (px < 0 || py < 0 || px >= p.getWidth() || py >= p.getHeight() || (p.getRGB(px, py) >>> 24) < 128) {
+                return t;
             }
         }
     }
