@@ -8,6 +8,7 @@ import java.util.concurrent.Callable;
 import org.posegen.io.Home;
 import org.posegen.io.InputException;
 import org.posegen.io.OutputTarget;
+import org.posegen.io.PictureIO;
 import org.posegen.io.RigIO;
 import org.posegen.skeleton.BoneData;
 import org.posegen.skeleton.Mirror;
@@ -29,10 +30,12 @@ final class PoseCommand implements Callable<Integer> {
     CommandSpec spec;
 
     @Option(names = "--image", paramLabel = "IMG",
-            description = "The rig's picture; accepted as by render, not needed: the skeleton alone decides where the joints go.")
+            description = "The rig's picture. Without --rig, the biped is fitted to it automatically (as the fit command does) "
+                    + "and posed; with --rig it is not needed: the skeleton alone decides where the joints go.")
     Path image;
 
-    @Option(names = "--rig", paramLabel = "RIG.json", description = "Rig (default: the default character's).")
+    @Option(names = "--rig", paramLabel = "RIG.json", description = "Rig (default: the default character's; with --image, "
+            + "the biped fitted to that picture).")
     Path rig;
 
     @Option(names = "--pose", required = true, paramLabel = "POSE.json|NAME", description = "Pose file or stored pose name.")
@@ -51,7 +54,7 @@ final class PoseCommand implements Callable<Integer> {
     public Integer call() {
         Path rigFile = rig != null ? rig : Home.defaultRig();
         OutputTarget.file(out, ".json", rigFile, PoseArgs.file(pose), image); // before any work: never over an input
-        SkeletonData data = RigIO.read(rigFile);
+        SkeletonData data = rig == null && image != null ? FitCommand.fit(image, PictureIO.read(image)).rig() : RigIO.read(rigFile);
         Pose p = PoseArgs.forRig(pose, data, partial, spec.commandLine().getErr());
         Skeleton sk = new Skeleton(data);
         PoseArgs.apply(p, sk, pose);

@@ -48,6 +48,25 @@ class PoseCommandTest {
     }
 
     @Test
+    void aPictureWithoutARigIsFittedAndPosed() {
+        CliFixture cli = new CliFixture(dir);
+        java.awt.image.BufferedImage picture = org.posegen.io.PictureIO.read(Path.of("src/test/resources/fit/kid.png"));
+        Path out = dir.resolve("kid.posed.json");
+        cli.run("pose", "--image", "src/test/resources/fit/kid.png", "--pose", "wave", "--out", out.toString());
+        assertEquals(0, cli.exit, cli.err);
+        SkeletonData fitted = org.posegen.skeleton.fit.BipedFit.fit(picture).rig(), posed = RigIO.read(out);
+        Skeleton sk = new Skeleton(fitted);
+        PoseIO.read(Path.of("poses/wave.json")).applyTo(sk);
+        for (int b = 0; b < fitted.boneCount(); b++) {
+            assertEquals(sk.endX(b), posed.bone(b).endX(), 1e-3, fitted.bone(b).name());
+            assertEquals(sk.endY(b), posed.bone(b).endY(), 1e-3, fitted.bone(b).name());
+        }
+        // the kid's rig, not the default character's (whose pelvis is at 320, 400 in a 640x720 picture)
+        assertTrue(Math.hypot(posed.bone(0).startX() - RIG.bone(0).startX(), posed.bone(0).startY() - RIG.bone(0).startY()) > 50,
+                posed.bone(0).startX() + ", " + posed.bone(0).startY());
+    }
+
+    @Test
     void mirroredAndIkTargetedPoses() throws IOException {
         CliFixture cli = new CliFixture(dir);
         Path out = dir.resolve("m.json");
