@@ -2,6 +2,7 @@ package org.posegen.editor;
 
 import org.posegen.math.Angles;
 import org.posegen.mesh.CanvasMesh;
+import org.posegen.render.RenderStyle;
 import org.posegen.scene.RiggedCharacter;
 import org.posegen.skeleton.BoneData;
 import org.posegen.skeleton.Joints;
@@ -11,13 +12,17 @@ import org.posegen.skeleton.SkeletonData;
 /**
  * What the view draws, in preallocated arrays rewritten after every change without allocating
  * during a drag: bone segments ({@code x0 y0 x1 y1} per bone), control points ({@code x y} per
- * joint) and the vertex positions ({@code x y} per vertex, the mesh's rest positions or a bound
+ * joint, with a colour each: joints an automatic fit is unsure of in a warning colour, see
+ * {@link FitCheck}) and the vertex positions ({@code x y} per vertex, the mesh's rest positions or a bound
  * character's deformed ones), all in picture pixels. Also the pose preview (a tween shown without
  * changing the document). Confined to the editor's thread.
  */
 public final class Display {
     private float[] segments = new float[0];
     private float[] controlPoints = new float[0];
+    private int[] controlPointColors = new int[0];
+    private boolean[] toCheck = new boolean[0];
+    private FitCheck check = FitCheck.NONE;
     private float[] positions = new float[0];
     private boolean previewing;
     private double[] preview = new double[0];
@@ -29,7 +34,28 @@ public final class Display {
         }
         if (controlPoints.length != 2 * joints.count()) {
             controlPoints = new float[2 * joints.count()];
+            controlPointColors = new int[joints.count()];
+            toCheck = new boolean[joints.count()];
         }
+    }
+
+    /** The joints of the last automatic fit to check, from now on; colours them for {@code rig}. */
+    void check(FitCheck c, SkeletonData rig, Joints joints) {
+        check = c;
+        writeColors(rig, joints);
+    }
+
+    /** The joints of the last automatic fit to check (none when nothing was fitted). */
+    public FitCheck fitCheck() {
+        return check;
+    }
+
+    /**
+     * A colour per control point (the live array, do not modify): {@link RenderStyle#WARNING_CONTROL_POINT_COLOR}
+     * for joints still to check, else {@link RenderStyle#DEFAULT_CONTROL_POINT_COLOR}.
+     */
+    public int[] controlPointColors() {
+        return controlPointColors;
     }
 
     /** Bone segments as drawn; the live array, do not modify. */
@@ -77,7 +103,15 @@ public final class Display {
             segments[4 * b + 3] = (float) d.endY();
         }
         joints.writePositions(controlPoints);
+        writeColors(rig, joints);
         positions = mesh.restPositions();
+    }
+
+    private void writeColors(SkeletonData rig, Joints joints) {
+        check.mark(rig, joints, toCheck);
+        for (int j = 0; j < toCheck.length; j++) {
+            controlPointColors[j] = toCheck[j] ? RenderStyle.WARNING_CONTROL_POINT_COLOR : RenderStyle.DEFAULT_CONTROL_POINT_COLOR;
+        }
     }
 
     /**

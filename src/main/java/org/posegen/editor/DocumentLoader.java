@@ -7,7 +7,6 @@ import org.posegen.animation.Timeline;
 import org.posegen.editor.document.Document;
 import org.posegen.editor.document.DocumentState;
 import org.posegen.editor.document.Mode;
-import org.posegen.editor.edit.DocumentEdit;
 import org.posegen.editor.edit.ImportPictureEdit;
 import org.posegen.io.InputException;
 import org.posegen.io.PartMapIO;
@@ -21,6 +20,7 @@ import org.posegen.parts.PartMap;
 import org.posegen.skeleton.LocalPose;
 import org.posegen.skeleton.SkeletonData;
 import org.posegen.skeleton.SkeletonEdits;
+import org.posegen.skinning.BindSettings;
 import org.posegen.skinning.Weights;
 
 /**
@@ -37,14 +37,33 @@ public final class DocumentLoader {
         this.session = session;
     }
 
-    /** Imports a picture as one edit: the skeleton moved onto its opaque area, fit mode. */
+    /**
+     * Imports a picture as one edit, fit mode: the biped fitted to it ({@link AutoFit}; the joints
+     * it is unsure of drawn in the warning colour), or, when that fails or the rig is not the
+     * biped, the skeleton moved onto its opaque area; the notice says which and why.
+     */
     public void importPicture(Path file) {
-        DocumentEdit e = importPicture(session.document(), file, session.mode());
+        Imported i = importPicture(session.document(), file, session.mode());
         session.batch(() -> {
             session.gestures().cancelGesture();
             session.endPreview();
-            session.perform(e);
+            showFit(i.fit());
+            session.perform(i.edit());
         });
+    }
+
+    /** Shows what an automatic fit found: its joints to check drawn in the warning colour from now on, and its notice. */
+    public void showFit(AutoFit.Outcome fit) {
+        session.display().check(fit.check(), session.rig(), session.joints());
+        session.notice(fit.notice());
+    }
+
+    /** A picture import: the edit and the fit (or placement) of the rig it holds. */
+    public record Imported(ImportPictureEdit edit, AutoFit.Outcome fit) {
+    }
+
+    /** A picture to start the editor on, with the biped fitted to it (or placed over it) and what to tell the user. */
+    public record Started(DocumentState state, AutoFit.Outcome fit) {
     }
 
     /** Opens a project file in pose mode, replacing the document and clearing the history. */
@@ -82,28 +101,49 @@ public final class DocumentLoader {
     }
 
     /**
-     * The edit that imports a picture into {@code doc}: the skeleton moved from the current
-     * picture's opaque area onto the new one's.
+     * The edit that imports a picture into {@code doc}: the biped fitted to it, or (the rig not the
+     * biped, the picture not fitted) the skeleton moved from the current picture's opaque area onto
+     * the new one's.
      *
      * @param modeBefore the mode an undo goes back to
      * @throws InputException for a missing, corrupt or fully transparent picture; nothing changes
      */
-    public static ImportPictureEdit importPicture(Document doc, Path file, Mode modeBefore) {
+    public static Imported importPicture(Document doc, Path file, Mode modeBefore) {
         BufferedImage img = PictureIO.read(file);
+        AutoFit.Outcome fit = fitOrPlace(file, img, doc.rig(), opaqueOrFull(doc.picture()));
+        CanvasMesh m = canvas(file, img, doc.settings());
+        DocumentState after = new DocumentState(img, file.toAbsolutePath(), m, fit.rig(), doc.settings(), doc.pose());
+        String name = file.getFileName() == null ? file.toString() : file.getFileName().toString();
+        return new Imported(new ImportPictureEdit(doc, name, after, modeBefore), fit);
+    }
+
+    /**
+     * A picture to start on: {@code template} (a rig fitted to a picture whose opaque box was
+     * {@code templateBox}) fitted to it, or placed over its opaque area.
+     *
+     * @throws InputException for a missing, corrupt or fully transparent picture
+     */
+    public static Started pictureDocument(Path file, SkeletonData template, double[] templateBox, BindSettings s) {
+        BufferedImage img = PictureIO.read(file);
+        AutoFit.Outcome fit = fitOrPlace(file, img, template, templateBox);
+        CanvasMesh m = canvas(file, img, s);
+        return new Started(new DocumentState(img, file.toAbsolutePath(), m, fit.rig(), s, LocalPose.rest(fit.rig())), fit);
+    }
+
+    private static AutoFit.Outcome fitOrPlace(Path file, BufferedImage img, SkeletonData rig, double[] rigBox) {
         double[] box = PictureBounds.opaqueBox(img);
         if (box == null) {
             throw new InputException(file, "the picture is fully transparent: there is nothing to fit a skeleton to");
         }
-        CanvasMesh m;
+        return AutoFit.orPlaced(img, rig, SkeletonEdits.placeOver(rig, rigBox, box));
+    }
+
+    private static CanvasMesh canvas(Path file, BufferedImage img, BindSettings s) {
         try {
-            m = doc.settings().canvasFor(img);
+            return s.canvasFor(img);
         } catch (IllegalArgumentException e) {
             throw new InputException(file, e.getMessage(), e);
         }
-        SkeletonData placed = SkeletonEdits.placeOver(doc.rig(), opaqueOrFull(doc.picture()), box);
-        DocumentState after = new DocumentState(img, file.toAbsolutePath(), m, placed, doc.settings(), doc.pose());
-        String name = file.getFileName() == null ? file.toString() : file.getFileName().toString();
-        return new ImportPictureEdit(doc, name, after, modeBefore);
     }
 
     /**
@@ -119,12 +159,7 @@ public final class DocumentLoader {
         } catch (InputException e) {
             throw new InputException(file, "its picture " + e.getMessage(), e);
         }
-        CanvasMesh m;
-        try {
-            m = p.settings().canvasFor(img);
-        } catch (IllegalArgumentException e) {
-            throw new InputException(p.picture(), e.getMessage(), e);
-        }
+        CanvasMesh m = canvas(p.picture(), img, p.settings());
         LocalPose pose = PoseIO.localPose(file, p.rig(), p.pose());
         Weights w = p.weights() == null ? null : WeightsIO.fromJson(file, p.weights(), p.rig(), m);
         Timeline clip = p.clip() != null ? p.clip() : Timeline.empty(null);

@@ -93,6 +93,24 @@ public final class RigOperations {
     }
 
     /**
+     * Fits the biped to the picture again ({@link AutoFit}) as one edit, "Auto-fit", in fit mode;
+     * the joints the fit is unsure of are drawn in the warning colour and named in the notice.
+     *
+     * @throws org.posegen.skeleton.fit.FitException when the picture cannot be fitted (nothing changes)
+     * @throws IllegalStateException when the rig is not the biped (nothing changes)
+     */
+    public AutoFit.Outcome autoFit() {
+        AutoFit.Outcome o = AutoFit.refit(session.picture(), session.rig());
+        session.batch(() -> {
+            session.gestures().cancelGesture();
+            session.loader().showFit(o);
+            session.perform(RigChangeEdit.replaceRig(doc(), "Auto-fit", session.rigState(),
+                    new RigState(o.rig(), session.pose().remapped(session.rig(), o.rig()), -1)));
+        });
+        return o;
+    }
+
+    /**
      * Sets how far a bone's skinning influence reaches, as a multiple of sigma (1 = the default),
      * as one edit; the picture is bound again.
      */

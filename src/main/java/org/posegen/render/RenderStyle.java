@@ -18,6 +18,8 @@ public final class RenderStyle {
     public static final int DEFAULT_SELECTED_BONE_COLOR = 0xFFFF9A1F;
     /** Default control point colour: yellow. */
     public static final int DEFAULT_CONTROL_POINT_COLOR = 0xFFFFE03A;
+    /** Colour of a control point to check (a joint an automatic fit is unsure of): red. */
+    public static final int WARNING_CONTROL_POINT_COLOR = 0xFFFF3B3B;
 
     private boolean showPicture = true;
     private float pictureOpacity = 1f;

@@ -282,19 +282,21 @@ class EditorSessionTest {
     }
 
     @Test
-    void importingAPicturePlacesTheSkeletonOverItsOpaqueArea() throws Exception {
-        // The same figure at half size, moved: the rig must follow.
+    void importingAPictureThatCannotBeFittedPlacesTheSkeletonOverItsOpaqueArea() throws Exception {
+        // A plain rectangle (no biped to fit) at about half the figure's size, moved: the rig must follow.
         BufferedImage small = new BufferedImage(300, 300, BufferedImage.TYPE_INT_ARGB);
         java.awt.Graphics2D g = small.createGraphics();
         double[] box = PictureBounds.opaqueBox(model.picture());
-        g.drawImage(model.picture(), 50, 20, 50 + TestDocuments.W / 2, 20 + TestDocuments.H / 2, 0, 0,
-                TestDocuments.W, TestDocuments.H, null);
+        g.setColor(java.awt.Color.ORANGE);
+        g.fillRect(50 + (int) box[0] / 2, 20 + (int) box[1] / 2, (int) (box[2] - box[0]) / 2, (int) (box[3] - box[1]) / 2);
         g.dispose();
         Path file = dir.resolve("small.png");
         ImageIO.write(small, "png", file.toFile());
         BoneData head = model.rig().bone(bone("head"));
 
         model.loader().importPicture(file);
+        String notice = model.takeNotice();
+        assertTrue(notice.startsWith("Could not fit the skeleton automatically (no recognisable biped"), notice);
         assertEquals(Mode.FIT, model.mode());
         assertEquals(300, model.picture().getWidth());
         assertEquals(file.toAbsolutePath(), model.document().picturePath());

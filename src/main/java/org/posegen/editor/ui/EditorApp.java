@@ -18,6 +18,7 @@ import javax.swing.SwingUtilities;
 import com.formdev.flatlaf.FlatDarkLaf;
 import org.posegen.editor.document.WeightKey;
 import org.posegen.editor.document.DocumentState;
+import org.posegen.editor.DocumentLoader;
 import org.posegen.editor.EditorSession;
 import org.posegen.editor.document.Mode;
 import org.posegen.editor.PictureBounds;
@@ -32,7 +33,6 @@ import org.posegen.skinning.BindSettings;
 import org.posegen.skeleton.BoneData;
 import org.posegen.skeleton.LocalPose;
 import org.posegen.skeleton.SkeletonData;
-import org.posegen.skeleton.SkeletonEdits;
 
 /**
  * Starts the editor: look and feel, the uncaught-exception handler, the first document (the default
@@ -123,11 +123,14 @@ public final class EditorApp {
                 throw e;
             }
         } else {
-            model = new EditorSession(SwingUtilities::invokeLater, pictureDocument(o.file()), Mode.FIT);
+            DocumentLoader.Started start = pictureDocument(o.file());
+            model = new EditorSession(SwingUtilities::invokeLater, start.state(), Mode.FIT);
+            model.loader().showFit(start.fit());
         }
         EditorWindow w = new EditorWindow(model);
-        if (model.mode() == Mode.FIT) {
-            w.showStatus("The biped is placed over the picture: " + FileCommands.FIT_HINT);
+        String notice = model.takeNotice();
+        if (notice != null) {
+            w.showStatus(notice);
         }
         return w;
     }
@@ -142,20 +145,13 @@ public final class EditorApp {
     }
 
     /**
-     * A picture with the default biped placed over its opaque area: the rig, fitted to the
-     * default picture's opaque box, is scaled and moved onto the picture's.
+     * A picture with the default biped fitted to it, or, when the fit fails, placed over its opaque
+     * area (the rig, fitted to the default picture's opaque box, scaled and moved onto the picture's).
      */
-    public static DocumentState pictureDocument(Path file) {
-        BufferedImage img = PictureIO.read(file);
-        double[] box = PictureBounds.opaqueBox(img);
-        if (box == null) {
-            throw new InputException(file, "the picture is fully transparent: there is nothing to fit a skeleton to");
-        }
+    public static DocumentLoader.Started pictureDocument(Path file) {
         SkeletonData template = RigIO.read(Home.defaultRig());
         double[] fitted = PictureBounds.opaqueBox(PictureIO.read(Home.defaultPicture()));
-        SkeletonData rig = SkeletonEdits.placeOver(template, fitted, box);
-        BindSettings s = BindSettings.defaults();
-        return new DocumentState(img, file.toAbsolutePath(), mesh(file, img, s), rig, s, LocalPose.rest(rig));
+        return DocumentLoader.pictureDocument(file, template, fitted, BindSettings.defaults());
     }
 
     /**

@@ -348,9 +348,8 @@ public final class SceneView implements ToolContext, SessionListener {
                 style.showBones(showBones || fit)
                         .boneSegments(model.display().segments())
                         .selectedBone(model.selectedBone())
-                        .controlPoints(model.controlPoints())
-                        .showWireframe(showWireframe)
-                        .pictureOpacity(fit ? 0.85f : 1f);
+                        .controlPoints(model.controlPoints()).controlPointColors(model.display().controlPointColors())
+                        .showWireframe(showWireframe).pictureOpacity(fit ? 0.85f : 1f);
                 updateBrushCircle();
                 if (showWeights) {
                     float[] heat = heatMap.update(model); // allocates only when the mesh changed size

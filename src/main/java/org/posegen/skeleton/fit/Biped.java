@@ -44,6 +44,11 @@ public final class Biped {
     private Biped() {
     }
 
+    /** The parent of bone {@code b} ({@link #BONES} index), -1 for the spine. */
+    public static int parent(int b) {
+        return PARENT[b];
+    }
+
     /** The joint bone {@code b} starts at. */
     public static int startJoint(int b) {
         return START[b];

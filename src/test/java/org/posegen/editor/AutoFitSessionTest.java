@@ -1,0 +1,157 @@
+package org.posegen.editor;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.posegen.editor.document.Mode;
+import org.posegen.io.PictureIO;
+import org.posegen.io.RigIO;
+import org.posegen.render.RenderStyle;
+import org.posegen.skeleton.SkeletonData;
+import org.posegen.skeleton.SkeletonEdits;
+import org.posegen.skeleton.fit.Biped;
+import org.posegen.skeleton.fit.BipedFit;
+import org.posegen.skeleton.fit.FitException;
+import org.posegen.skeleton.fit.FitResult;
+
+/** The automatic fit in a session: on import, on start-up, as Auto-fit (one undo step), and the joints to check. */
+class AutoFitSessionTest {
+    static final Path KID = Path.of("src/test/resources/fit/kid.png");
+
+    @TempDir
+    Path dir;
+    private final ModelThread thread = new ModelThread();
+    private EditorSession model;
+
+    @BeforeEach
+    void open() throws Exception {
+        model = TestDocuments.model(thread, dir, Mode.POSE);
+    }
+
+    @AfterEach
+    void close() {
+        model.close();
+    }
+
+    @Test
+    void importingAForeignPictureFitsTheBipedAndMarksTheJointsToCheck() throws Exception {
+        Path kid = Files.copy(KID, dir.resolve("kid.png"));
+        FitResult fit = BipedFit.fit(PictureIO.read(kid));
+        SkeletonData before = model.rig();
+        model.loader().importPicture(kid);
+        assertEquals(Mode.FIT, model.mode());
+        assertEquals("Undo Import picture kid.png", model.undoName());
+        assertJointsAre(Biped.joints(fit.rig()), model.rig());
+        for (int b = 0; b < before.boneCount(); b++) { // the rig's own bone properties are kept
+            assertEquals(before.bone(b).order(), model.rig().bone(b).order());
+            assertEquals(before.bone(b).reach(), model.rig().bone(b).reach());
+        }
+        assertWarningColoursOn(fit, model);
+        String notice = model.takeNotice();
+        assertTrue(notice.startsWith("Skeleton fitted to the picture."), notice);
+        for (String unsure : FitCheck.of(fit).toCheck(model.rig())) {
+            assertTrue(notice.contains(unsure), notice);
+        }
+        model.undo();
+        assertJointsAre(Biped.joints(before), model.rig());
+    }
+
+    @Test
+    void startingOnAPictureFitsTheDefaultBiped() {
+        SkeletonData template = RigIO.read(Path.of("assets/character.rig.json"));
+        double[] box = PictureBounds.opaqueBox(PictureIO.read(Path.of("assets/character.png")));
+        DocumentLoader.Started s = DocumentLoader.pictureDocument(KID, template, box,
+                org.posegen.skinning.BindSettings.defaults());
+        assertTrue(s.fit().fitted());
+        assertJointsAre(Biped.joints(BipedFit.fit(PictureIO.read(KID)).rig()), s.state().rig());
+        assertEquals(template.bone(0).reach(), s.state().rig().bone(0).reach());
+    }
+
+    @Test
+    void autoFitIsOneUndoStepAndAMovedJointIsNoLongerToCheck() throws Exception {
+        Path kid = Files.copy(KID, dir.resolve("kid.png"));
+        FitResult fit = BipedFit.fit(PictureIO.read(kid));
+        model.loader().importPicture(kid);
+        // move the whole rig off, then fit again
+        SkeletonData moved = SkeletonEdits.placeOver(model.rig(), new double[]{0, 0, 320, 414}, new double[]{30, 10, 300, 400});
+        model.rigOperations().replaceRig(moved, "Moved");
+        assertTrue(model.display().fitCheck().toCheck(model.rig()).isEmpty(), "moved joints are not to check");
+        model.rigOperations().autoFit();
+        assertEquals("Undo Auto-fit", model.undoName());
+        assertJointsAre(Biped.joints(fit.rig()), model.rig());
+        assertWarningColoursOn(fit, model);
+        model.undo();
+        assertJointsAre(Biped.joints(moved), model.rig());
+        model.redo();
+        assertJointsAre(Biped.joints(fit.rig()), model.rig());
+    }
+
+    @Test
+    void aJointMovedByTheUserIsNoLongerToCheckAndUndoMakesItOneAgain() {
+        FitResult fit = BipedFit.fit(PictureIO.read(KID));
+        double[] c = fit.confidence();
+        c[13] = 0.2; // the left knee unsure, whatever the fit said
+        FitCheck check = FitCheck.of(new FitResult(fit.rig(), c, List.of()));
+        SkeletonData rig = fit.rig();
+        assertTrue(check.toCheck(rig).contains("left knee"));
+        int knee = rig.indexOf("upper_leg_l");
+        SkeletonData dragged = SkeletonEdits.withBone(rig, knee, rig.bone(knee).withPositions(rig.bone(knee).startX(),
+                rig.bone(knee).startY(), rig.bone(knee).endX() + 5, rig.bone(knee).endY()));
+        assertFalse(check.toCheck(dragged).contains("left knee"));
+        assertTrue(check.notice(rig).contains("left knee"), check.notice(rig));
+    }
+
+    @Test
+    void autoFitRefusesAPictureWithoutABipedAndARigThatIsNotTheBiped() throws Exception {
+        SkeletonData before = model.rig();
+        BufferedImage square = new BufferedImage(200, 200, BufferedImage.TYPE_INT_ARGB);
+        java.awt.Graphics2D g = square.createGraphics();
+        g.fillRect(40, 40, 120, 120);
+        g.dispose();
+        Path file = dir.resolve("square.png");
+        javax.imageio.ImageIO.write(square, "png", file.toFile());
+        model.loader().importPicture(file);
+        assertThrows(FitException.class, () -> model.rigOperations().autoFit());
+        assertEquals("Undo Import picture square.png", model.undoName(), "nothing changed");
+        model.undo();
+        model.setMode(Mode.FIT);
+        model.selectBone(model.rig().indexOf("hand_l"));
+        model.rigOperations().addBone();
+        IllegalStateException e = assertThrows(IllegalStateException.class, () -> model.rigOperations().autoFit());
+        assertTrue(e.getMessage().contains("20 bones, not the biped's 19"), e.getMessage());
+        assertEquals(before.boneCount() + 1, model.rig().boneCount());
+    }
+
+    private static void assertWarningColoursOn(FitResult fit, EditorSession model) {
+        int[] colours = model.display().controlPointColors();
+        SkeletonData rig = model.rig();
+        boolean any = false;
+        for (int j = 0; j < Biped.JOINT_COUNT; j++) {
+            int b = rig.indexOf(j == 0 ? "spine" : Biped.BONES.get(j - 1));
+            int point = model.joints().jointOf(b, j != 0);
+            int want = fit.confidence(j) < FitResult.UNSURE ? RenderStyle.WARNING_CONTROL_POINT_COLOR
+                    : RenderStyle.DEFAULT_CONTROL_POINT_COLOR;
+            any |= want == RenderStyle.WARNING_CONTROL_POINT_COLOR;
+            assertEquals(want, colours[point], Biped.JOINTS.get(j) + " confidence " + fit.confidence(j));
+        }
+        assertTrue(any || fit.unsure().isEmpty());
+    }
+
+    private static void assertJointsAre(double[] want, SkeletonData rig) {
+        double[] got = Biped.joints(rig);
+        for (int i = 0; i < want.length; i++) {
+            assertEquals(want[i], got[i], 1e-6, Biped.JOINTS.get(i / 2));
+        }
+    }
+}
