@@ -38,6 +38,11 @@ public final class AutoFit {
      * be fitted, {@code placed} (the rig placed over the picture's opaque area) with a notice saying why.
      */
     public static Outcome orPlaced(BufferedImage picture, SkeletonData current, SkeletonData placed) {
+        if (BackgroundRemoval.needed(picture)) {
+            return new Outcome(placed, FitCheck.NONE, "The picture has no transparent background, so the character cannot be "
+                    + "told from it: the skeleton is placed over the whole picture. File ▸ Remove Background… makes a flat "
+                    + "background transparent", false);
+        }
         String problem = notBiped(current);
         if (problem != null) {
             return new Outcome(placed, FitCheck.NONE, "The skeleton is placed over the picture, not fitted: " + problem
@@ -61,6 +66,10 @@ public final class AutoFit {
         String problem = notBiped(current);
         if (problem != null) {
             throw new IllegalStateException("Auto-fit places the 19-bone biped, and " + problem);
+        }
+        if (BackgroundRemoval.needed(picture)) {
+            throw new FitException("the picture has no transparent background, so the character cannot be told from it: "
+                    + "File ▸ Remove Background… makes a flat background transparent");
         }
         return fitted(BipedFit.fit(picture), current);
     }

@@ -27,7 +27,7 @@ import org.junit.jupiter.api.Test;
  */
 class PackageDependenciesTest {
     private static final Path SOURCES = Path.of("src/main/java/org/posegen");
-    private static final Set<String> CORE = Set.of("math", "mesh", "skeleton", "skinning", "picking", "io", "scene", "assets", "animation",
+    private static final Set<String> CORE = Set.of("math", "mesh", "skeleton", "skinning", "picking", "io", "scene", "assets", "animation", "picture",
             "parts", "export");
     private static final Set<String> SHELL = Set.of("editor", "render", "cli");
     private static final Pattern REFERENCE = Pattern.compile("org\\.posegen\\.([a-z]+(?:\\.[a-z]+)*)\\.[A-Z]");

@@ -1,0 +1,95 @@
+package org.posegen.editor;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.Color;
+import java.awt.Graphics2D;
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+
+import javax.imageio.ImageIO;
+
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.posegen.editor.document.Mode;
+import org.posegen.io.PictureIO;
+import org.posegen.picture.FlatBackground;
+import org.posegen.skeleton.fit.Biped;
+import org.posegen.skeleton.fit.BipedFit;
+
+/** A JPEG (no transparency) imported: the notice, then its flat background removed as one edit, with the biped fitted. */
+class BackgroundRemovalTest {
+    @TempDir
+    Path dir;
+    private final ModelThread thread = new ModelThread();
+    private EditorSession model;
+
+    @BeforeEach
+    void open() throws Exception {
+        model = TestDocuments.model(thread, dir, Mode.POSE);
+    }
+
+    @AfterEach
+    void close() {
+        model.close();
+    }
+
+    /** The clip-art kid on a white background, saved as a JPEG. */
+    static Path kidJpeg(Path dir) throws Exception {
+        BufferedImage kid = PictureIO.read(Path.of("src/test/resources/fit/kid.png"));
+        BufferedImage flat = new BufferedImage(kid.getWidth(), kid.getHeight(), BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = flat.createGraphics();
+        g.setColor(Color.WHITE);
+        g.fillRect(0, 0, flat.getWidth(), flat.getHeight());
+        g.drawImage(kid, 0, 0, null);
+        g.dispose();
+        Path f = dir.resolve("kid.jpg");
+        ImageIO.write(flat, "jpg", f.toFile());
+        return f;
+    }
+
+    @Test
+    void aJpegGetsANoticeAndItsBackgroundRemovedAsOneEditWithTheBipedFitted() throws Exception {
+        Path jpeg = kidJpeg(dir);
+        model.loader().importPicture(jpeg);
+        String notice = model.takeNotice();
+        assertTrue(notice.startsWith("The picture has no transparent background"), notice);
+        assertTrue(BackgroundRemoval.needed(model.picture()));
+        BufferedImage withBackground = model.picture();
+
+        FlatBackground.Result preview = FlatBackground.remove(model.picture(), FlatBackground.DEFAULT_TOLERANCE);
+        assertTrue(preview.isFlat());
+        AutoFit.Outcome fit = BackgroundRemoval.apply(model, preview);
+        assertTrue(fit.fitted(), fit.notice());
+        assertEquals("Undo Remove background", model.undoName());
+        Path saved = dir.resolve("kid-transparent.png");
+        assertEquals(saved.toAbsolutePath(), model.document().picturePath());
+        assertTrue(Files.isRegularFile(saved));
+        BufferedImage written = PictureIO.read(saved);
+        assertEquals(0, written.getRGB(2, 2) >>> 24, "the corner is transparent in the saved file");
+        assertEquals(0, model.picture().getRGB(2, 2) >>> 24);
+        double[] want = Biped.joints(BipedFit.fit(preview.picture()).rig()), got = Biped.joints(model.rig());
+        for (int i = 0; i < want.length; i++) {
+            assertEquals(want[i], got[i], 1e-6);
+        }
+
+        model.undo();
+        assertEquals(jpeg.toAbsolutePath(), model.document().picturePath());
+        assertEquals(withBackground.getRGB(2, 2), model.picture().getRGB(2, 2));
+        assertEquals("Undo Import picture kid.jpg", model.undoName());
+        model.redo();
+        assertFalse(BackgroundRemoval.needed(model.picture()));
+    }
+
+    @Test
+    void theSavedPictureIsBesideTheOriginalAndNeverTheOriginal() {
+        assertEquals(Path.of("/p/kid-transparent.png"), BackgroundRemoval.fileFor(Path.of("/p/kid.jpg")));
+        assertEquals(Path.of("/p/a-transparent-transparent.png"), BackgroundRemoval.fileFor(Path.of("/p/a-transparent.png")));
+        assertEquals(Path.of("/p/photo-transparent.png"), BackgroundRemoval.fileFor(Path.of("/p/photo")));
+    }
+}
