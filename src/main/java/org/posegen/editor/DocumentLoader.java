@@ -42,7 +42,7 @@ public final class DocumentLoader {
      * it is unsure of drawn in the warning colour), or, when that fails or the rig is not the
      * biped, the skeleton moved onto its opaque area; the notice says which and why.
      */
-    public void importPicture(Path file) {
+    public AutoFit.Outcome importPicture(Path file) {
         Imported i = importPicture(session.document(), file, session.mode());
         session.batch(() -> {
             session.gestures().cancelGesture();
@@ -50,6 +50,7 @@ public final class DocumentLoader {
             showFit(i.fit());
             session.perform(i.edit());
         });
+        return i.fit();
     }
 
     /** Shows what an automatic fit found: its joints to check drawn in the warning colour from now on, and its notice. */

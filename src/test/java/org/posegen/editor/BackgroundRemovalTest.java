@@ -4,13 +4,9 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.awt.Color;
-import java.awt.Graphics2D;
 import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
-
-import javax.imageio.ImageIO;
 
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
@@ -39,23 +35,9 @@ class BackgroundRemovalTest {
         model.close();
     }
 
-    /** The clip-art kid on a white background, saved as a JPEG. */
-    static Path kidJpeg(Path dir) throws Exception {
-        BufferedImage kid = PictureIO.read(Path.of("src/test/resources/fit/kid.png"));
-        BufferedImage flat = new BufferedImage(kid.getWidth(), kid.getHeight(), BufferedImage.TYPE_INT_RGB);
-        Graphics2D g = flat.createGraphics();
-        g.setColor(Color.WHITE);
-        g.fillRect(0, 0, flat.getWidth(), flat.getHeight());
-        g.drawImage(kid, 0, 0, null);
-        g.dispose();
-        Path f = dir.resolve("kid.jpg");
-        ImageIO.write(flat, "jpg", f.toFile());
-        return f;
-    }
-
     @Test
     void aJpegGetsANoticeAndItsBackgroundRemovedAsOneEditWithTheBipedFitted() throws Exception {
-        Path jpeg = kidJpeg(dir);
+        Path jpeg = org.posegen.testutil.TestPictures.kidOnWhiteJpeg(dir.resolve("kid.jpg"));
         model.loader().importPicture(jpeg);
         String notice = model.takeNotice();
         assertTrue(notice.startsWith("The picture has no transparent background"), notice);

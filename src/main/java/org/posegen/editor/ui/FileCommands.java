@@ -2,10 +2,13 @@ package org.posegen.editor.ui;
 
 import java.nio.file.Path;
 
+import org.posegen.editor.AutoFit;
+import org.posegen.editor.BackgroundRemoval;
 import org.posegen.editor.EditorSession;
 import org.posegen.editor.RecentFolders;
 import org.posegen.io.ProjectIO;
 import org.posegen.io.RigIO;
+import org.posegen.picture.FlatBackground;
 import org.posegen.skeleton.SkeletonData;
 
 /**
@@ -37,11 +40,33 @@ final class FileCommands {
 
     void importPicture(Path f) {
         c.view().cancelGesture();
-        model().loader().importPicture(f);
+        AutoFit.Outcome fit = model().loader().importPicture(f);
         c.folders().used(RecentFolders.Kind.PICTURE, f);
         c.setTool(c.moveTool);
         c.status("Imported " + f.getFileName() + " (" + model().picture().getWidth() + "x" + model().picture().getHeight()
                 + "): " + FIT_HINT);
+        if (BackgroundRemoval.needed(model().picture())) {
+            if (c.prompts().confirm("Import picture", f.getFileName() + " has no transparent background, so the skeleton "
+                    + "cannot tell the character from it and is placed over the whole picture.\nRemove a flat background "
+                    + "(make the colour around the character transparent)?")) {
+                removeBackground();
+            }
+        } else if (!fit.fitted()) {
+            c.prompts().inform("Import picture", fit.notice() + ".");
+        }
+    }
+
+    /** Previews the picture with its flat background removed and, when accepted, puts it in (one undo step). */
+    void removeBackground() {
+        String name = model().document().picturePath() == null ? "the picture" : model().document().picturePath().getFileName().toString();
+        FlatBackground.Result r = c.prompts().removeBackground(model().picture(), name);
+        if (r != null) {
+            c.view().cancelGesture();
+            BackgroundRemoval.apply(model(), r);
+            c.setTool(c.moveTool);
+            c.status("Background removed (" + r.removed() + " pixels made transparent); saved as "
+                    + model().document().picturePath().getFileName());
+        }
     }
 
     void openProject() {

@@ -53,6 +53,12 @@ public interface Prompts extends Reporter {
     /** An informational message. */
     void inform(String title, String message);
 
+    /**
+     * The picture with its flat background removed, previewed with a tolerance the user chooses,
+     * or null if the user cancelled. @param name the picture's name, for the dialog
+     */
+    org.posegen.picture.FlatBackground.Result removeBackground(java.awt.image.BufferedImage picture, String name);
+
     /** The kinds of files the editor opens and saves. */
     enum FileKind {
         PICTURE("Pictures (PNG, JPEG)", "png", "jpg", "jpeg"),

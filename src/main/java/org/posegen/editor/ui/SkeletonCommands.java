@@ -9,10 +9,11 @@ import org.posegen.io.PictureIO;
 import org.posegen.io.RigIO;
 import org.posegen.skeleton.SkeletonData;
 import org.posegen.skeleton.SkeletonException;
+import org.posegen.skeleton.fit.FitException;
 
 /**
  * The Skeleton menu's commands and the bone panel's: add, delete and rename bones, walk the
- * selection, place the biped, and a bone's reach and draw order. Runs on the event thread.
+ * selection, fit or place the biped, and a bone's reach and draw order. Runs on the event thread.
  */
 final class SkeletonCommands {
     private final Commands c;
@@ -31,6 +32,18 @@ final class SkeletonCommands {
         BufferedImage fittedTo = PictureIO.read(Home.defaultPicture());
         double[] box = PictureBounds.opaqueBox(fittedTo);
         model().rigOperations().placeRig(template, box, "Place biped over picture");
+        c.setTool(c.moveTool);
+    }
+
+    /** Fits the biped to the picture again (one undo step); a picture the fit refuses gets a dialog saying why. */
+    void autoFit() {
+        c.view().cancelGesture();
+        try {
+            model().rigOperations().autoFit();
+        } catch (FitException e) {
+            c.prompts().inform("Auto-fit", "The skeleton cannot be fitted to this picture: " + e.getMessage() + ".");
+            return;
+        }
         c.setTool(c.moveTool);
     }
 

@@ -186,6 +186,11 @@ public final class SwingPrompts implements Prompts {
         JOptionPane.showMessageDialog(parent, message, title, JOptionPane.INFORMATION_MESSAGE);
     }
 
+    @Override
+    public org.posegen.picture.FlatBackground.Result removeBackground(java.awt.image.BufferedImage picture, String name) {
+        return BackgroundDialog.ask(parent, picture, name);
+    }
+
     private JFileChooser chooser(String title, FileKind kind) {
         JFileChooser fc = new JFileChooser(lastFolder);
         fc.setDialogTitle(title);

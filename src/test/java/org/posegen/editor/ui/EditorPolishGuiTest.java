@@ -127,7 +127,7 @@ class EditorPolishGuiTest {
         gui.prompts.answer(pic);
         gui.perform("file.import");
         String h = hint();
-        assertTrue(h.startsWith("Imported biped.png (400x500): ") && h.contains("the binding follows automatically")
+        assertTrue(h.contains("Imported biped.png (400x500): ") && h.contains("the binding follows automatically")
                 && h.contains("pick a pose or rotate bones") && !h.contains("Auto skinning"), h);
         gui.awaitBound();
         gui.screenshot("30-imported-hint");

@@ -93,4 +93,11 @@ final class ScriptedPrompts implements Prompts {
     public void inform(String title, String message) {
         messages.add(title + ": " + message);
     }
+
+    /** Answered with a queued tolerance (Integer): the removal at that tolerance; or NONE (cancelled). */
+    @Override
+    public org.posegen.picture.FlatBackground.Result removeBackground(java.awt.image.BufferedImage picture, String name) {
+        Integer tolerance = (Integer) next("remove the background of " + name);
+        return tolerance == null ? null : org.posegen.picture.FlatBackground.remove(picture, tolerance);
+    }
 }
