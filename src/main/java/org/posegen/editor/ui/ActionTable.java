@@ -53,7 +53,7 @@ final class ActionTable {
                         SEPARATOR,
                         of("file.import", "Import Picture…", "ctrl I", Icons.Kind.IMPORT,
                                 "Import a picture (PNG or JPEG); the skeleton is fitted to it", f::importPicture),
-                        of("file.removeBackground", "Remove Background…", null, null,
+                        of("file.removeBackground", "Remove Background…", "ctrl alt B", null,
                                 "Make a flat background transparent (a picture without transparency, such as a JPEG)",
                                 f::removeBackground),
                         of("file.newClip", "New Clip", "ctrl alt N", null, "Start a new clip on the timeline", tl::newClip),
