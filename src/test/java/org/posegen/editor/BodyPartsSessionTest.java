@@ -17,7 +17,6 @@ import org.junit.jupiter.api.Test;
 import org.posegen.editor.document.Mode;
 import org.posegen.io.InputException;
 import org.posegen.io.Json;
-import org.posegen.parts.PartMap;
 import org.posegen.parts.PartedCharacter;
 
 /** The session's body parts: the setting, the part brush and the cut tool as undo steps, the tinted display, and the project file. */
@@ -77,19 +76,35 @@ class BodyPartsSessionTest extends PoseDocumentTestBase {
         assertFalse(model.parts().on(), "then the parts setting");
     }
 
+    /** The first row below the head's joint (going down from above it) whose pixel on the joint's column is not the head's. */
+    static int belowHead(BodyParts parts, int head) {
+        double[] j = parts.map().groups().joint(head);
+        int y = (int) j[1] - 40;
+        while (parts.partAt(j[0], y) != head) {
+            y++;
+        }
+        while (parts.partAt(j[0], y) == head) {
+            y++;
+        }
+        return y;
+    }
+
     @Test
     void aCutIsOneEdit() {
         model.parts().setOn(true);
-        PartMap m = model.parts().map();
         int head = head();
-        // a cut across the neck, lower than the automatic one: the head part ends there
-        double[] neck = {m.groups().joint(head)[0], m.groups().joint(head)[1]};
-        float y = (float) (neck[1] + 12);
-        assertTrue(model.parts().cut(new float[]{(float) neck[0] - 60, y, (float) neck[0] + 60, y}, 20));
+        double x = model.parts().map().groups().joint(head)[0];
+        int below = belowHead(model.parts(), head);
+        // a cut across the neck 6 px below the automatic one: the head's part ends there
+        float y = below + 6;
+        assertTrue(model.parts().cut(new float[]{(float) x - 15, y, (float) x + 15, y}, 12));
+        assertEquals(head, model.parts().partAt(x, below + 3), "the head now reaches the stroke");
+        assertNotEquals(head, model.parts().partAt(x, below + 9), "and not beyond it");
         assertTrue(model.undoName().startsWith("Undo Cut "), model.undoName());
         short[] after = model.document().partLabels(model.document().partKey()).clone();
         model.undo();
         assertNull(model.document().partLabels(model.document().partKey()));
+        assertNotEquals(head, model.parts().partAt(x, below + 3));
         model.redo();
         assertArrayEquals(after, model.document().partLabels(model.document().partKey()));
     }

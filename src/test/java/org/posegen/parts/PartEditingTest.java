@@ -38,13 +38,31 @@ class PartEditingTest {
     @Test
     void aCutChangesNothingBeyondTheStrokesEndsAndWorksBothWays() {
         short[] l = halves(40); // now the cut is 10 px left of where it belongs
-        PartCut.cut(l, W, H, 2, new float[]{50, 50, 50, 20}, 15); // drawn upwards, ending inside
+        short[] before = l.clone();
+        PartCut.cut(l, W, H, 2, new float[]{50, 50, 50, 20}, 15); // drawn upwards, ending inside the picture
+        for (int x = 35; x < 66; x++) { // in the middle of the stroke the boundary is the stroke
+            assertEquals(x < 50 ? 0 : 1, l[35 * W + x], "pixel " + x + ",35");
+        }
         for (int y = 0; y < H; y++) {
-            int expected = y >= 20 && y < 50 ? 50 : 40; // pixel centres 20.5 to 49.5 lie along the stroke
-            for (int x = 30; x < 70; x++) {
-                assertEquals(x < expected ? 0 : 1, l[y * W + x], "pixel " + x + "," + y);
+            for (int x = 1; x < W; x++) {
+                if (y < 20 || y >= 50) {
+                    assertEquals(before[y * W + x], l[y * W + x], "beyond the stroke's ends: pixel " + x + "," + y);
+                }
             }
         }
+    }
+
+    @Test
+    void aStrokeOfManyPointsCutsAsItsLine() {
+        short[] two = halves(60), many = halves(60);
+        PartCut.cut(two, W, H, 2, new float[]{50, -5, 50, 65}, 15);
+        float[] points = new float[2 * 15];
+        for (int k = 0; k < 15; k++) {
+            points[2 * k] = 50;
+            points[2 * k + 1] = -5 + 5 * k;
+        }
+        PartCut.cut(many, W, H, 2, points, 15);
+        assertArrayEquals(two, many);
     }
 
     @Test

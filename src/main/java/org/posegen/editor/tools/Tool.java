@@ -31,6 +31,11 @@ public abstract class Tool {
         return CursorKind.DEFAULT;
     }
 
+    /** The radius of the circle the view shows under the pointer (a brush), screen pixels; 0 for none. */
+    public double brushRadiusPx() {
+        return 0;
+    }
+
     /** The cursor while dragging. */
     public CursorKind dragCursor() {
         return CursorKind.DEFAULT;

@@ -85,6 +85,11 @@ public final class WeightBrushTool extends Tool {
     }
 
     @Override
+    public double brushRadiusPx() {
+        return settings.radiusPx;
+    }
+
+    @Override
     public CursorKind hoverCursor(ToolContext c, Pointer p) {
         return CursorKind.ROTATE;
     }

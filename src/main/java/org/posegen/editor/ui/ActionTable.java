@@ -87,6 +87,8 @@ final class ActionTable {
                                     view.onion().setShown(actions.selected("view.onion"));
                                     view.repaint();
                                 }).toggle(false),
+                        of("view.tintParts", "Tint Body Parts", "T", Icons.Kind.PARTS, "Show each body part in its own colour",
+                                () -> c.model().parts().setTinted(!c.model().parts().tinted())).toggle(false),
                         SEPARATOR,
                         of("view.zoomIn", "Zoom In", "ctrl EQUALS", null, null, () -> view.zoom(1.25))
                                 .alsoKeys("ctrl PLUS", "ctrl ADD"),
@@ -106,6 +108,10 @@ final class ActionTable {
                                 "Paint weights: drag over the picture to paint the selected bone's weights (Shift erases, Ctrl smooths)"),
                         tool(c, "tool.ik", c.ikTool, "I", Icons.Kind.IK,
                                 "IK: drag a hand, forearm, foot or shin and the limb follows (Shift: three bones)"),
+                        tool(c, "tool.partBrush", c.partBrushTool, "A", Icons.Kind.PART_BRUSH,
+                                "Part brush: press inside a body part and drag over the pixels it should take from another part"),
+                        tool(c, "tool.cutParts", c.cutPartsTool, "X", Icons.Kind.CUT,
+                                "Cut parts: draw a line where two body parts should meet, to separate them along it"),
                         SEPARATOR,
                         of("tool.step", "Rotation Step…", "ctrl shift T", null, "Degrees one click of a rotate tool turns a bone",
                                 () -> askStep(c, step)))),
@@ -144,7 +150,11 @@ final class ActionTable {
                                 () -> skin.chooseBlend(BlendMode.LINEAR)).radio("blend"),
                         of("skin.rigid", "Rigid Blending", "alt shift R", null,
                                 "Blend the bones' rotations, so bent joints turn instead of collapsing",
-                                () -> skin.chooseBlend(BlendMode.RIGID)).radio("blend"))),
+                                () -> skin.chooseBlend(BlendMode.RIGID)).radio("blend"),
+                        SEPARATOR,
+                        of("skin.parts", "Body Parts", "alt shift P", Icons.Kind.PARTS,
+                                "Cut the picture into body parts that move on their own, so a limb touching the body does not tear it",
+                                () -> c.model().parts().setOn(!c.model().parts().on())).toggle(false))), // the state follows the model (undo)
                 new MenuSpec("Pose", KeyEvent.VK_P, List.of(
                         of("pose.rest", "Reset to Rest Pose", "ctrl R", Icons.Kind.REST, "Back to the rest pose", p::resetPose),
                         SEPARATOR,

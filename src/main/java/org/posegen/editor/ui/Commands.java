@@ -13,6 +13,8 @@ import org.posegen.editor.document.Mode;
 import org.posegen.editor.tools.CameraTool;
 import org.posegen.editor.tools.IkTool;
 import org.posegen.editor.tools.MoveTool;
+import org.posegen.editor.tools.PartBrushTool;
+import org.posegen.editor.tools.PartCutTool;
 import org.posegen.editor.tools.RotateTool;
 import org.posegen.editor.tools.Tool;
 import org.posegen.editor.tools.WeightBrushTool;
@@ -32,6 +34,8 @@ final class Commands {
     final RotateTool rotateCwTool = new RotateTool(false);
     final WeightBrushTool brushTool = new WeightBrushTool();
     final IkTool ikTool = new IkTool();
+    final PartBrushTool partBrushTool = new PartBrushTool();
+    final PartCutTool cutPartsTool = new PartCutTool();
 
     private final EditorSession model;
     private final SceneView view;
@@ -140,7 +144,7 @@ final class Commands {
     // ------------------------------------------------------------------ Tools menu
 
     List<Tool> tools() {
-        return List.of(cameraTool, moveTool, rotateCcwTool, rotateCwTool, brushTool, ikTool);
+        return List.of(cameraTool, moveTool, rotateCcwTool, rotateCwTool, brushTool, ikTool, partBrushTool, cutPartsTool);
     }
 
     void addToolListener(Runnable r) {
@@ -152,6 +156,9 @@ final class Commands {
             lastRotateTool = r;
         }
         view.setTool(t);
+        if (t == partBrushTool || t == cutPartsTool) {
+            model.parts().setTinted(true); // the part tools need to see the parts
+        }
         toolListeners.forEach(Runnable::run);
     }
 
@@ -165,7 +172,7 @@ final class Commands {
         Tool t = view.tool();
         if (model.mode() == Mode.FIT && (t instanceof RotateTool || t == ikTool)) {
             setTool(moveTool);
-        } else if (model.mode() == Mode.POSE && t == moveTool) {
+        } else if (model.mode() == Mode.POSE && t.mode() == Mode.FIT) { // the move tool, the part tools
             setTool(lastRotateTool);
         }
     }

@@ -104,6 +104,10 @@ public final class EditorWindow extends JFrame {
             if (c.contains(Change.DOCUMENT) || c.contains(Change.PICTURE)) {
                 updateTitle();
                 updateUndo();
+                actions.get("skin.parts").setSelected(model.parts().on()); // undo, a project opened
+            }
+            if (c.contains(Change.POSE)) {
+                actions.get("view.tintParts").setSelected(model.parts().tinted());
             }
             if (c.contains(Change.MODE)) {
                 commands.followMode();

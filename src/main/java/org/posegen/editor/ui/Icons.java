@@ -19,7 +19,7 @@ import javax.swing.UIManager;
 /** The toolbar icons, drawn as vectors so they stay sharp at any scale and follow the theme's colours. */
 final class Icons {
     /** Which picture an icon shows. */
-    enum Kind { BRUSH, HEATMAP, CAMERA, BONES, WIREFRAME, IMPORT, SKINNING, EXPORT_PNG, EXPORT_ANIMATION, ROTATE_CCW, ROTATE_CW, MOVE, UNDO, REDO, POSE, REST, OPEN, SAVE, IK, ONION }
+    enum Kind { BRUSH, PARTS, PART_BRUSH, CUT, HEATMAP, CAMERA, BONES, WIREFRAME, IMPORT, SKINNING, EXPORT_PNG, EXPORT_ANIMATION, ROTATE_CCW, ROTATE_CW, MOVE, UNDO, REDO, POSE, REST, OPEN, SAVE, IK, ONION }
 
     static final int SIZE = 20;
     private static final Color ACCENT = new Color(0x4C8DFF);
@@ -89,6 +89,39 @@ final class Icons {
                     g.draw(new Ellipse2D.Double(12, 3.5, 5, 5));
                     g.draw(new Line2D.Double(14.5, 1, 14.5, 2.5));
                     g.draw(new Line2D.Double(18, 6, 19.5, 6));
+                }
+                case PARTS, PART_BRUSH -> { // a figure in part colours (with a brush for the part brush)
+                    boolean brush = kind == Kind.PART_BRUSH;
+                    g.setColor(enabled ? new Color(0xE6194B) : fg);
+                    g.fill(new Ellipse2D.Double(brush ? 3 : 7, 1.5, 5, 5));
+                    g.setColor(enabled ? new Color(0x3CB44B) : fg);
+                    g.fill(new Rectangle2D.Double(brush ? 3 : 7, 7.5, 5, 6));
+                    g.setColor(enabled ? new Color(0x4363D8) : fg);
+                    g.fill(new Rectangle2D.Double(brush ? 0.5 : 4.5, 7.5, 2, 6));
+                    g.fill(new Rectangle2D.Double(brush ? 8.5 : 12.5, 7.5, 2, 6));
+                    g.setColor(enabled ? new Color(0xF58231) : fg);
+                    g.fill(new Rectangle2D.Double(brush ? 3 : 7, 14, 2, 4.5));
+                    g.fill(new Rectangle2D.Double(brush ? 6 : 10, 14, 2, 4.5));
+                    if (brush) {
+                        g.setColor(fg);
+                        g.draw(new Line2D.Double(11.5, 17, 18, 6));
+                        g.setColor(warm);
+                        g.fill(new Ellipse2D.Double(9.5, 15, 4, 4));
+                    }
+                }
+                case CUT -> { // a blade over a dashed cut line
+                    g.setColor(warm);
+                    for (int i = 0; i < 4; i++) {
+                        g.draw(new Line2D.Double(2 + i * 4.5, 17, 4.5 + i * 4.5, 17));
+                    }
+                    g.setColor(fg);
+                    Path2D blade = new Path2D.Double();
+                    blade.moveTo(4, 13);
+                    blade.lineTo(15, 2.5);
+                    blade.lineTo(17, 4.5);
+                    blade.lineTo(7, 14);
+                    blade.closePath();
+                    g.draw(blade);
                 }
                 case HEATMAP -> {
                     Color[] ramp = {new Color(0x3B4CC0), new Color(0x66C2A5), new Color(0xF1C232), new Color(0xD7301F)};

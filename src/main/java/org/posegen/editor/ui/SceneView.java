@@ -63,6 +63,7 @@ public final class SceneView implements ToolContext, SessionListener {
     private boolean showWeights;
     private final HeatMap heatMap = new HeatMap();
     private final OnionLayers onion = new OnionLayers();
+    private final PartLayerView partView = new PartLayerView();
     private int[] uploadedOrder;
     private boolean pictureChanged = true;
     private boolean meshChanged = true;
@@ -81,7 +82,7 @@ public final class SceneView implements ToolContext, SessionListener {
         this.tool = initialTool;
         this.reporter = reporter;
         GLCapabilities caps = new GLCapabilities(GlSupport.profile());
-        panel = new TimedGlPanel(caps, frameTimes);
+        panel = new TimedGlPanel(caps, frameTimes, g -> PartLayerView.paintStroke(g, tool, camera));
         panel.setFocusable(true);
         panel.addGLEventListener(new Listener());
         Mouse mouse = new Mouse();
@@ -266,9 +267,9 @@ public final class SceneView implements ToolContext, SessionListener {
 
     /** Sets the brush outline in the style: at the mouse, with the brush's radius, while the brush is the tool. */
     private void updateBrushCircle() {
-        if (tool instanceof org.posegen.editor.tools.WeightBrushTool b && pointerInside && !panning) {
+        if (tool.brushRadiusPx() > 0 && pointerInside && !panning) {
             style.brushCircle((float) pointerPictureX(), (float) pointerPictureY(),
-                    (float) (b.settings().radiusPx() / camera.scale()), BRUSH_CIRCLE_COLOR);
+                    (float) (tool.brushRadiusPx() / camera.scale()), BRUSH_CIRCLE_COLOR);
         } else {
             style.noBrushCircle();
         }
@@ -310,6 +311,7 @@ public final class SceneView implements ToolContext, SessionListener {
             try {
                 renderer.init(d.getGL());
                 onion.init(d.getGL(), renderer);
+                partView.forget(true);
                 pictureChanged = true;
                 meshChanged = true;
             } catch (RuntimeException e) {
@@ -330,6 +332,7 @@ public final class SceneView implements ToolContext, SessionListener {
                 if (pictureChanged) {
                     renderer.setPicture(gl, model.picture());
                     pictureChanged = false;
+                    partView.forget(false);
                 }
                 if (meshChanged) {
                     renderer.setMesh(gl, model.mesh());
@@ -338,6 +341,7 @@ public final class SceneView implements ToolContext, SessionListener {
                     uploadedOrder = null;
                 }
                 renderer.updatePositions(gl, model.positions());
+                partView.update(gl, renderer, model.parts(), model.picture());
                 int[] order = model.binding().triangleOrder();
                 if (order != uploadedOrder) {
                     renderer.setTriangleOrder(gl, order);

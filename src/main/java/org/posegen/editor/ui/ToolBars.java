@@ -34,6 +34,7 @@ final class ToolBars {
         t.add(toggleButton(actions.get("view.bones")));
         t.add(toggleButton(actions.get("view.wireframe")));
         t.add(toggleButton(actions.get("view.weights")));
+        t.add(toggleButton(actions.get("view.tintParts")));
         t.addSeparator();
         t.add(button(actions.get("file.import"), "Import picture"));
         t.addSeparator();
@@ -65,6 +66,9 @@ final class ToolBars {
         t.add(bigToggleButton(actions.tools().get(c.moveTool), Icons.Kind.MOVE));
         t.add(bigToggleButton(actions.tools().get(c.ikTool), Icons.Kind.IK));
         t.add(bigToggleButton(actions.tools().get(c.brushTool), Icons.Kind.BRUSH));
+        t.addSeparator();
+        t.add(bigToggleButton(actions.tools().get(c.partBrushTool), Icons.Kind.PART_BRUSH));
+        t.add(bigToggleButton(actions.tools().get(c.cutPartsTool), Icons.Kind.CUT));
         t.addSeparator();
         JLabel l = new JLabel("Step");
         l.setAlignmentX(Component.CENTER_ALIGNMENT);

@@ -222,4 +222,56 @@ class ToolsTest {
         assertEquals("Undo Reach with lower_arm_r (IK, 3 bones)", model.undoName());
         assertTrue(Math.abs(model.pose().rotation(model.rig().indexOf("shoulder_r"))) > 1e-6, "the shoulder turned");
     }
+
+    @Test
+    void thePartBrushGrowsThePartPressedInWithOneEditPerStroke() {
+        PartBrushTool brush = new PartBrushTool();
+        brush.pressed(context, at(200, 60));
+        assertFalse(model.canUndo(), "parts off: the brush does nothing");
+        model.parts().setOn(true);
+        model.setMode(brush.mode());
+        int head = model.parts().partAt(200, 60), torso = model.parts().partAt(200, 160);
+        assertTrue(head != torso && head >= 0 && torso >= 0);
+        brush.pressed(context, at(200, 60));
+        for (double y = 70; y <= 160; y += 3) {
+            brush.dragged(context, at(200, y));
+        }
+        brush.released(context, at(200, 160));
+        assertEquals(head, model.parts().partAt(200, 160), "the head reaches where the stroke ended");
+        assertEquals(torso, model.parts().partAt(215, 160), "beyond the brush the torso stays");
+        assertTrue(model.undoName().startsWith("Undo Move pixels to "), model.undoName());
+        model.undo();
+        assertEquals(torso, model.parts().partAt(200, 160), "one undo takes the stroke back");
+        assertEquals("Undo Body parts on", model.undoName());
+    }
+
+    @Test
+    void theCutToolSeparatesAlongTheStrokeWithOneEdit() {
+        model.parts().setOn(true);
+        PartCutTool cut = new PartCutTool();
+        model.setMode(cut.mode());
+        int head = model.parts().map().groups().partOf(model.rig().indexOf("head"));
+        double x = model.parts().map().groups().joint(head)[0];
+        int y = (int) model.parts().map().groups().joint(head)[1] - 40;
+        while (model.parts().partAt(x, y) != head) {
+            y++;
+        }
+        while (model.parts().partAt(x, y) == head) {
+            y++;
+        }
+        double line = y + 6; // 6 px below the automatic cut, drawn with a 12 px radius (24 screen px at zoom 2)
+        cut.pressed(context, at(x - 15, line));
+        for (double sx = x - 12; sx <= x + 15; sx += 3) {
+            cut.dragged(context, at(sx, line));
+        }
+        float[] drawn = cut.stroke();
+        cut.released(context, at(x + 15, line));
+        assertEquals(0, cut.stroke().length, "the stroke is done");
+        assertTrue(drawn.length >= 8 && Math.abs(drawn[1] - line) < 1e-3, java.util.Arrays.toString(drawn) + " at " + line + ", " + model.undoName());
+        assertEquals(head, model.parts().partAt(x, y + 3), "the head reaches the stroke");
+        assertTrue(model.undoName().startsWith("Undo Cut "), model.undoName());
+        model.undo();
+        assertEquals(null, model.document().partLabels(model.document().partKey()));
+        assertTrue(model.parts().partAt(x, y + 3) != head);
+    }
 }

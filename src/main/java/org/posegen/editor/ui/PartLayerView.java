@@ -1,0 +1,97 @@
+package org.posegen.editor.ui;
+
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Graphics2D;
+import java.awt.RenderingHints;
+import java.awt.geom.Path2D;
+import java.awt.image.BufferedImage;
+
+import com.jogamp.opengl.GL;
+import org.posegen.editor.BodyParts;
+import org.posegen.editor.tools.PartCutTool;
+import org.posegen.editor.tools.Tool;
+import org.posegen.parts.PartedCharacter;
+import org.posegen.picking.Camera;
+import org.posegen.render.MeshLayer;
+import org.posegen.render.SceneRenderer;
+
+/**
+ * What the view draws of the body parts: with parts shown (pose mode, parts on, bound) one
+ * {@link MeshLayer} per part over the scene's main layer, which is hidden, each with its own mesh,
+ * texture (tinted when the tint is on), triangle order and its part's draw rank; otherwise the main
+ * layer with the picture, or the picture tinted by part. Uploads only when {@link BodyParts#revision()}
+ * moved; per frame it deforms the parts and updates their positions. Also paints the cut tool's
+ * stroke. GL methods on the GL thread with the context current.
+ */
+final class PartLayerView {
+    private static final Color STROKE = new Color(0xFF3B30);
+    private MeshLayer[] layers = new MeshLayer[0];
+    private int uploaded = -1;
+    private BufferedImage mainPicture;
+
+    /** The GL objects are gone (a new context) or the picture was uploaded elsewhere: upload everything again. */
+    void forget(boolean contextLost) {
+        if (contextLost) {
+            layers = new MeshLayer[0];
+        }
+        uploaded = -1;
+        mainPicture = null;
+    }
+
+    /** Before each draw: uploads what changed, moves the parts to the pose, shows either the parts or the main layer. */
+    void update(GL gl, SceneRenderer r, BodyParts parts, BufferedImage picture) {
+        PartedCharacter pc = parts.shown();
+        BufferedImage main = parts.tintedPicture();
+        if (parts.revision() != uploaded) {
+            int n = pc == null ? 0 : pc.partCount();
+            while (layers.length > n) {
+                r.removeLayer(gl, layers[layers.length - 1]);
+                layers = java.util.Arrays.copyOf(layers, layers.length - 1);
+            }
+            while (layers.length < n) {
+                layers = java.util.Arrays.copyOf(layers, layers.length + 1);
+                layers[layers.length - 1] = r.addLayer(gl);
+            }
+            for (int p = 0; p < n; p++) {
+                layers[p].setMesh(gl, pc.mesh(p));
+                layers[p].setTriangleOrder(gl, pc.triangleOrder(p));
+                layers[p].setPicture(gl, parts.texture(p));
+                layers[p].drawOrder(1 + pc.map().groups().drawRank(p));
+            }
+            BufferedImage want = main != null ? main : picture;
+            if (want != mainPicture) {
+                r.setPicture(gl, want);
+                mainPicture = want;
+            }
+            uploaded = parts.revision();
+        }
+        if (pc != null) {
+            pc.deform();
+            for (int p = 0; p < layers.length; p++) {
+                layers[p].updatePositions(gl, pc.positions(p));
+            }
+        }
+        r.mainLayer().visible(pc == null);
+    }
+
+    /** Paints the cut tool's stroke over the view while it is drawn. */
+    static void paintStroke(Graphics2D g, Tool tool, Camera camera) {
+        if (!(tool instanceof PartCutTool cut)) {
+            return;
+        }
+        float[] s = cut.stroke();
+        if (s.length < 4) {
+            return;
+        }
+        Path2D.Double path = new Path2D.Double();
+        path.moveTo(camera.toScreenX(s[0]), camera.toScreenY(s[1]));
+        for (int k = 2; k < s.length; k += 2) {
+            path.lineTo(camera.toScreenX(s[k]), camera.toScreenY(s[k + 1]));
+        }
+        g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+        g.setColor(STROKE);
+        g.setStroke(new BasicStroke(2.5f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+        g.draw(path);
+    }
+}
