@@ -6,8 +6,8 @@ import org.posegen.editor.document.Mode;
 import org.posegen.picking.Camera;
 
 /**
- * Inverse kinematics (posing): drag a bone, say a hand, a forearm, a foot or a shin, and its end
- * follows the pointer while the bone and its parent turn (two-bone IK; the elbow or knee keeps
+ * Inverse kinematics (posing): drag a bone, say a hand, a forearm, a foot or a shin (or the picture
+ * where that bone moves it most), and its end follows the pointer while the bone and its parent turn (two-bone IK; the elbow or knee keeps
  * the side it bends to); with Shift the grandparent turns too ({@value #LONG_CHAIN} bones). The
  * end keeps its offset from the pointer, so it does not jump. One drag is one undoable edit.
  */
@@ -46,7 +46,7 @@ public final class IkTool extends Tool {
 
     @Override
     public CursorKind hoverCursor(ToolContext c, Pointer p) {
-        return boneUnder(c, p) >= 0 ? CursorKind.HAND : CursorKind.DEFAULT;
+        return boneOrPictureUnder(c, p) >= 0 ? CursorKind.HAND : CursorKind.DEFAULT;
     }
 
     @Override
@@ -58,7 +58,7 @@ public final class IkTool extends Tool {
     public void pressed(ToolContext c, Pointer p) {
         EditorSession m = c.model();
         m.setMode(Mode.POSE);
-        bone = boneUnder(c, p);
+        bone = boneOrPictureUnder(c, p);
         longChain = p.shift();
         pressX = p.x();
         pressY = p.y();

@@ -3,10 +3,7 @@ package org.posegen.editor.tools;
 import org.posegen.editor.EditorSession;
 import org.posegen.editor.document.Mode;
 import org.posegen.math.Angles;
-import org.posegen.mesh.CanvasMesh;
 import org.posegen.picking.Camera;
-import org.posegen.picking.RayTriangle;
-import org.posegen.scene.RiggedCharacter;
 
 /**
  * Rotate counter-clockwise or clockwise (posing): a click turns the bone under the pointer by the
@@ -16,7 +13,6 @@ import org.posegen.scene.RiggedCharacter;
  */
 public final class RotateTool extends Tool {
     private final int direction;
-    private final double[] tuv = new double[3];
     private int bone = -1;
     private final DragGesture gesture = new DragGesture();
     private double lastAngle;
@@ -54,7 +50,7 @@ public final class RotateTool extends Tool {
 
     @Override
     public CursorKind hoverCursor(ToolContext c, Pointer p) {
-        return boneAt(c, p) >= 0 ? CursorKind.HAND : CursorKind.DEFAULT;
+        return boneOrPictureUnder(c, p) >= 0 ? CursorKind.HAND : CursorKind.DEFAULT;
     }
 
     @Override
@@ -66,7 +62,7 @@ public final class RotateTool extends Tool {
     public void pressed(ToolContext c, Pointer p) {
         EditorSession m = c.model();
         m.setMode(Mode.POSE);
-        bone = boneAt(c, p);
+        bone = boneOrPictureUnder(c, p);
         gesture.press(p);
         m.selectBone(bone);
         if (bone >= 0) {
@@ -130,27 +126,5 @@ public final class RotateTool extends Tool {
         double px = cam.toPictureX(p.x()), py = cam.toPictureY(p.y());
         double d = Math.hypot(px - sx, py - sy) * cam.scale();
         return d < 2 ? Double.NaN : Angles.boneAngle(sx, sy, px, py);
-    }
-
-    /** The bone under the pointer, else the bone that dominates the picture there, else -1. */
-    private int boneAt(ToolContext c, Pointer p) {
-        int picked = boneUnder(c, p);
-        if (picked >= 0) {
-            return picked;
-        }
-        RiggedCharacter ch = c.model().character();
-        if (ch == null || c.model().mode() != Mode.POSE) {
-            return -1;
-        }
-        CanvasMesh mesh = ch.mesh();
-        int t = RayTriangle.lastHit(c.ray(p.x(), p.y()), ch.positions(), 0f, mesh.triangles(), tuv);
-        if (t < 0) {
-            return -1;
-        }
-        // The corner with the largest barycentric weight is the nearest.
-        double wa = 1 - tuv[1] - tuv[2], wb = tuv[1], wc = tuv[2];
-        int corner = wa >= wb && wa >= wc ? 0 : (wb >= wc ? 1 : 2);
-        int v = mesh.triangles()[3 * t + corner];
-        return ch.weights().dominantBone(v);
     }
 }

@@ -1,6 +1,9 @@
 package org.posegen.editor.tools;
 
 import org.posegen.editor.document.Mode;
+import org.posegen.mesh.CanvasMesh;
+import org.posegen.picking.RayTriangle;
+import org.posegen.scene.RiggedCharacter;
 
 /**
  * A pointer tool: what the primary mouse button does on the view. The view calls {@link #pressed},
@@ -11,6 +14,8 @@ import org.posegen.editor.document.Mode;
 public abstract class Tool {
     /** Screen pixels the pointer must move before a press becomes a drag. */
     public static final double DRAG_THRESHOLD = 3;
+
+    private final double[] tuv = new double[3];
 
     /** A short stable name ("move", "rotate-ccw"), for tests and settings. */
     public abstract String id();
@@ -60,6 +65,31 @@ public abstract class Tool {
             case CONTROL_POINT -> c.model().joints().primaryBone(h.index);
             default -> -1;
         };
+    }
+
+    /**
+     * The bone under the pointer, else (in pose mode, bound) the bone that moves the picture there
+     * most, so the picture itself can be grabbed; else -1.
+     */
+    protected final int boneOrPictureUnder(ToolContext c, Pointer p) {
+        int picked = boneUnder(c, p);
+        if (picked >= 0) {
+            return picked;
+        }
+        RiggedCharacter ch = c.model().character();
+        if (ch == null || c.model().mode() != Mode.POSE) {
+            return -1;
+        }
+        CanvasMesh mesh = ch.mesh();
+        int t = RayTriangle.lastHit(c.ray(p.x(), p.y()), ch.positions(), 0f, mesh.triangles(), tuv);
+        if (t < 0) {
+            return -1;
+        }
+        // The corner with the largest barycentric weight is the nearest.
+        double wa = 1 - tuv[1] - tuv[2], wb = tuv[1], wc = tuv[2];
+        int corner = wa >= wb && wa >= wc ? 0 : (wb >= wc ? 1 : 2);
+        int v = mesh.triangles()[3 * t + corner];
+        return ch.weights().dominantBone(v);
     }
 
     /** Whether the pointer moved far enough from (x0, y0) to count as a drag. */
