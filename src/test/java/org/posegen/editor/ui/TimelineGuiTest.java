@@ -206,4 +206,25 @@ class TimelineGuiTest {
         assertEquals(2, timeline().keyCount(), "redo puts it back");
         assertFalse(gui.prompts.failures.size() > 0, gui.prompts.failures.toString());
     }
+
+    @Test
+    @Order(6)
+    void theExportDialogsPreselectFitWhenTheCharacterLeavesThePicture() {
+        gui.prompts.offeredBounds.clear();
+        gui.prompts.answer(ScriptedPrompts.NONE);
+        gui.perform("file.exportPng");
+        assertEquals(FrameView.Bounds.PICTURE, gui.prompts.offeredBounds.get(0), "standing, the character fits its picture");
+        GuiDriver.on(() -> gui.model().posing().rotateBone(gui.model().rig().indexOf("spine"), Math.toRadians(90), false));
+        gui.prompts.answer(ScriptedPrompts.NONE);
+        gui.perform("file.exportPng");
+        assertEquals(FrameView.Bounds.FIT, gui.prompts.offeredBounds.get(1), "lying down it does not: fit");
+        gui.prompts.answer(ScriptedPrompts.NONE);
+        gui.perform("file.exportAnimation");
+        assertEquals(FrameView.Bounds.PICTURE, gui.prompts.offeredBounds.get(2), "the clip's frames stay inside");
+        GuiDriver.on(() -> gui.window.commands().timeline().addKey()); // the key at the playhead (1 s) now lying down
+        gui.prompts.answer(ScriptedPrompts.NONE);
+        gui.perform("file.exportAnimation");
+        assertEquals(FrameView.Bounds.FIT, gui.prompts.offeredBounds.get(3), "a frame of the clip leaves the picture: fit");
+        assertTrue(gui.prompts.failures.isEmpty(), gui.prompts.failures.toString());
+    }
 }
