@@ -108,6 +108,11 @@ class PlaybackTest extends PoseDocumentTestBase {
             assertArrayEquals(animateAngles(t), drawnAngles(), 1e-4, "drawn at " + t + " s");
         }
         assertArrayEquals(docPose, model.pose().toArray(), 0, "scrubbing is no edit");
+        int arm = bone("upper_arm_r");
+        playback.seek(0);
+        assertEquals(model.posing().shownPose().rotation(arm), model.gestures().shownRotation(arm), 0,
+                "the bone panel's turn is the one shown");
+        assertTrue(Math.abs(model.gestures().shownRotation(arm) - docPose[arm]) > 0.1, "at 0 s the arm is down, raised in the document's pose");
         assertEquals("Undo Set ease of key at 0 s to [0.42, 0, 0.58, 1]", model.undoName());
 
         // the deformed picture is the character posed that way
