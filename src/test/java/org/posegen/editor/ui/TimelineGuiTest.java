@@ -227,4 +227,60 @@ class TimelineGuiTest {
         assertEquals(FrameView.Bounds.FIT, gui.prompts.offeredBounds.get(3), "a frame of the clip leaves the picture: fit");
         assertTrue(gui.prompts.failures.isEmpty(), gui.prompts.failures.toString());
     }
+
+    @Test
+    @Order(7)
+    void aKeyIsDraggedToAnotherTimeAndItsMenuSetsTheEase() {
+        GuiDriver.on(() -> gui.window.commands().timeline().playback().seek(0));
+        gui.drag(ruler(1), ruler(1.5), 12);
+        Timeline t = timeline();
+        assertEquals(2, t.keyCount());
+        assertEquals(1.5, t.key(1).time(), 1e-9, "the key follows the pointer on the frame grid");
+        assertEquals("Undo Move key from 1 s to 1.5 s", GuiDriver.get(() -> gui.model().undoName()), "one edit");
+
+        Point key0 = ruler(0);
+        gui.robot.mouseMove(key0.x, key0.y);
+        gui.idle();
+        gui.robot.mousePress(java.awt.event.InputEvent.BUTTON3_DOWN_MASK);
+        gui.robot.mouseRelease(java.awt.event.InputEvent.BUTTON3_DOWN_MASK);
+        gui.waitFor("the key's menu is open", () -> smoothItem() != null && smoothItem().isShowing(), 5_000);
+        gui.screenshot("timeline-5-ease-menu");
+        gui.click(smoothItem());
+        gui.waitFor("the ease is set", () -> timeline().key(0).ease() == org.posegen.animation.Ease.SMOOTH, 5_000);
+        assertEquals("Undo Set ease of key at 0 s to smooth", GuiDriver.get(() -> gui.model().undoName()));
+        assertTrue(gui.prompts.failures.isEmpty(), gui.prompts.failures.toString());
+    }
+
+    /** The "smooth" item of the open key menu, or null. */
+    private java.awt.Component smoothItem() {
+        return GuiDriver.get(() -> {
+            for (java.awt.Window w : java.awt.Window.getWindows()) {
+                java.awt.Component c = EditorWindow.findByName(w, "timeline.ease.smooth");
+                if (c != null && c.isShowing()) {
+                    return c;
+                }
+            }
+            return null;
+        });
+    }
+
+    @Test
+    @Order(8)
+    void theClipIsSavedToAFileAndOpenedAgain() throws Exception {
+        Path file = dir.resolve("lying.json");
+        Timeline before = timeline();
+        gui.prompts.answer(file);
+        gui.perform("file.saveClip");
+        assertTrue(Files.exists(file));
+        gui.perform("file.newClip");
+        assertEquals(0, timeline().keyCount());
+        gui.prompts.answer(file);
+        gui.perform("file.openClip");
+        Timeline t = timeline();
+        assertEquals(before.keyCount(), t.keyCount());
+        assertEquals(before.key(1).time(), t.key(1).time(), 0);
+        assertEquals(before.key(0).ease(), t.key(0).ease());
+        assertEquals("Undo Open clip lying.json", GuiDriver.get(() -> gui.model().undoName()));
+        assertTrue(gui.prompts.failures.isEmpty(), gui.prompts.failures.toString());
+    }
 }
