@@ -86,7 +86,7 @@ final class BenchCommand implements Callable<Integer> {
                 CanvasMesh mesh = CanvasBuilder.build(WIDTH, HEIGHT, g[0], g[1], null);
                 emit(Timing.line("skin-binary", tris, nb, Timing.measure(warmup, runs,
                         () -> SkinningService.binary(mesh, rig))));
-                double sigma = SkinningService.defaultSigma(rig);
+                double sigma = SkinningService.defaultSigma(mesh);
                 emit(Timing.line("skin-gaussian", tris, nb, Timing.measure(warmup, runs,
                         () -> SkinningService.gaussian(mesh, rig, sigma))));
                 emit(Timing.line("skin-contour", tris, nb, Timing.measure(warmup, runs,

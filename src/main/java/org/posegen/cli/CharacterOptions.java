@@ -39,7 +39,7 @@ public final class CharacterOptions {
                     + "so bent joints do not collapse) (default: ${DEFAULT-VALUE}).", defaultValue = "linear")
     BlendMode blend;
 
-    @Option(names = "--sigma", paramLabel = "PX", description = "Gaussian sigma in pixels (default: 3%% of the diagonal of the box around the rig's bones).")
+    @Option(names = "--sigma", paramLabel = "PX", description = "Gaussian sigma in pixels (default: 3%% of the diagonal of the box around the character's opaque area).")
     Double sigma;
 
     @Option(names = "--cell", paramLabel = "PX", description = "Canvas square size in pixels (default: ${DEFAULT-VALUE}).",

@@ -50,7 +50,7 @@ final class PartsBench {
         int w = picture.getWidth(), h = picture.getHeight();
         int[] argb = picture.getRGB(0, 0, w, h, null, 0, w);
         PartGroups groups = PartGroups.of(rig);
-        double sigma = SkinningService.defaultSigma(rig);
+        double sigma = SkinningService.defaultSigma(org.posegen.skinning.BindSettings.defaults().canvasFor(picture));
         PartMap[] map = {PartMapper.compute(argb, w, h, groups, sigma)};
         line("parts-map", name, w, h, rig, Timing.measure(warmup, runs, () -> map[0] = PartMapper.compute(argb, w, h, groups, sigma)));
         line("parts-fill", name, w, h, rig, Timing.measure(warmup, runs, () -> PartLayers.compute(map[0], argb)));

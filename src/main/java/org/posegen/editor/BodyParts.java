@@ -106,7 +106,7 @@ public final class BodyParts {
             return map;
         }
         PartKey key = doc().partKey();
-        double sigma = doc().settings().effectiveSigma(doc().rig());
+        double sigma = doc().settings().effectiveSigma(doc().mesh());
         if (autoMap == null || !key.equals(autoKey) || sigma != autoSigma) {
             BufferedImage p = doc().picture();
             int w = p.getWidth(), h = p.getHeight();

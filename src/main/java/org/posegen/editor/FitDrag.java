@@ -14,6 +14,10 @@ import org.posegen.skeleton.SkeletonEdits;
  * tears) or a bone dragged by its middle (with its whole subtree). The rig being dragged lives in
  * {@link #work()}, flat {@code startX startY endX endY} per bone in picture pixels; the document is
  * changed once, by the one edit {@link #finish} returns. Allocation free while dragging.
+ *
+ * <p>With {@link #within} limits (the picture plus a margin, {@link #pictureLimits}), a dragged
+ * joint or bone stays inside them: a joint far outside the picture fits nothing there and would
+ * stretch the rig's reach. What already lies outside when the drag starts may stay where it is.
  */
 public final class FitDrag {
     private final SkeletonData rig;
@@ -23,6 +27,15 @@ public final class FitDrag {
     private final double[] work;
     private double dx;
     private double dy;
+    /** Where the dragged joint, or the dragged subtree's bone ends, may go: minX, minY, maxX, maxY. */
+    private double[] limits = {Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.POSITIVE_INFINITY,
+            Double.POSITIVE_INFINITY};
+    /** The box around what is dragged when the drag begins: minX, minY, maxX, maxY. */
+    private final double[] start = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY,
+            Double.NEGATIVE_INFINITY};
+
+    /** The margin around the picture a dragged joint may reach, as a fraction of the picture's longer side. */
+    public static final double MARGIN = 0.25;
 
     private FitDrag(SkeletonData rig, int target, int[] ends) {
         this.rig = rig;
@@ -30,6 +43,36 @@ public final class FitDrag {
         this.ends = ends;
         this.from = rig.restSegments(new double[4 * rig.boneCount()]);
         this.work = from.clone();
+        if (ends != null) {
+            int e = ends[0], o = 4 * (e / 2) + ((e & 1) == 1 ? 2 : 0);
+            include(from[o], from[o + 1]);
+        } else {
+            int first = rig.preorderPosition(target);
+            for (int k = first, end = first + rig.subtreeSize(target); k < end; k++) {
+                int b = rig.preorder(k);
+                include(from[4 * b], from[4 * b + 1]);
+                include(from[4 * b + 2], from[4 * b + 3]);
+            }
+        }
+    }
+
+    private void include(double x, double y) {
+        start[0] = Math.min(start[0], x);
+        start[1] = Math.min(start[1], y);
+        start[2] = Math.max(start[2], x);
+        start[3] = Math.max(start[3], y);
+    }
+
+    /** The picture of {@code width} x {@code height} pixels plus {@link #MARGIN}: minX, minY, maxX, maxY. */
+    public static double[] pictureLimits(int width, int height) {
+        double m = MARGIN * Math.max(width, height);
+        return new double[]{-m, -m, width + m, height + m};
+    }
+
+    /** Keeps the drag within {@code box} (minX, minY, maxX, maxY); returns this drag. */
+    public FitDrag within(double[] box) {
+        limits = box.clone();
+        return this;
     }
 
     /** Starts dragging control point {@code joint} of {@code joints} (the rig's). */
@@ -62,7 +105,7 @@ public final class FitDrag {
         if (!isJoint()) {
             throw new IllegalStateException("a bone drag has no joint to move");
         }
-        return SkeletonEdits.moveEnds(work, ends, x, y);
+        return SkeletonEdits.moveEnds(work, ends, clamp(x, 0), clamp(y, 1));
     }
 
     /** Moves the dragged bone and its subtree to (dx, dy) picture pixels from where the drag began. */
@@ -70,9 +113,16 @@ public final class FitDrag {
         if (isJoint()) {
             throw new IllegalStateException("a joint drag moves its joint, not a bone");
         }
-        dx = x;
-        dy = y;
-        SkeletonEdits.translateSubtree(rig, target, from, x, y, work);
+        // the subtree's box moved by (x, y) stays within the limits (or no farther out than it began)
+        dx = Math.max(Math.min(0, limits[0] - start[0]), Math.min(Math.max(0, limits[2] - start[2]), x));
+        dy = Math.max(Math.min(0, limits[1] - start[1]), Math.min(Math.max(0, limits[3] - start[3]), y));
+        SkeletonEdits.translateSubtree(rig, target, from, dx, dy, work);
+    }
+
+    /** Coordinate {@code v} on axis {@code axis} (0 x, 1 y) within the limits, or no farther out than the joint began. */
+    private double clamp(double v, int axis) {
+        double lo = Math.min(limits[axis], start[axis]), hi = Math.max(limits[axis + 2], start[axis + 2]);
+        return Math.max(lo, Math.min(hi, v));
     }
 
     /** The dragged rig's bone positions as they are now; the live array, do not modify. */

@@ -58,7 +58,7 @@ public final class Gestures {
     public void beginJointDrag(int joint) {
         requireNone();
         session.setMode(Mode.FIT);
-        fitDrag = FitDrag.joint(session.rig(), session.joints(), joint);
+        fitDrag = FitDrag.joint(session.rig(), session.joints(), joint).within(limits());
     }
 
     /** Moves the dragged joint to (x, y); a move giving a bone zero length is ignored. @return whether it moved */
@@ -77,7 +77,7 @@ public final class Gestures {
     public void beginBoneMove(int bone) {
         requireNone();
         session.setMode(Mode.FIT);
-        fitDrag = FitDrag.bone(session.rig(), bone);
+        fitDrag = FitDrag.bone(session.rig(), bone).within(limits());
     }
 
     /** Moves the dragged bone and its subtree to (dx, dy) picture pixels from where the drag began. */
@@ -87,6 +87,11 @@ public final class Gestures {
         }
         fitDrag.moveBoneBy(dx, dy);
         session.redraw();
+    }
+
+    /** Where a fitting drag may take joints: the picture plus a margin. */
+    private double[] limits() {
+        return FitDrag.pictureLimits(session.picture().getWidth(), session.picture().getHeight());
     }
 
     // ------------------------------------------------------------------ rotating

@@ -41,7 +41,7 @@ public final class RiggedCharacter {
         this.alphaMask = alphaMask != null ? alphaMask : AlphaMask.of(picture);
         this.rig = rig;
         this.settings = settings;
-        this.sigma = settings.effectiveSigma(rig);
+        this.sigma = settings.effectiveSigma(mesh);
         this.mesh = mesh;
         this.skeleton = new Skeleton(rig);
         this.deformer = new Deformer(rig.boneCount(), settings.blend());

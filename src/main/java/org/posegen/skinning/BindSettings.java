@@ -1,7 +1,6 @@
 package org.posegen.skinning;
 
 import org.posegen.mesh.CanvasBuilder;
-import org.posegen.skeleton.SkeletonData;
 
 /**
  * How a picture is meshed, bound to its rig and deformed.
@@ -26,9 +25,12 @@ public record BindSettings(SkinningMethod method, double sigma, double cell, boo
         this(method, sigma, cell, trim, BlendMode.LINEAR);
     }
 
-    /** The Gaussian sigma these settings give for {@code rig}, in pixels: {@link #sigma} or, when NaN, the rig's default. */
-    public double effectiveSigma(SkeletonData rig) {
-        return Double.isNaN(sigma) ? SkinningService.defaultSigma(rig) : sigma;
+    /**
+     * The Gaussian sigma these settings give for a character meshed as {@code mesh}, in pixels:
+     * {@link #sigma} or, when NaN, the character's default ({@link SkinningService#defaultSigma}).
+     */
+    public double effectiveSigma(org.posegen.mesh.CanvasMesh mesh) {
+        return Double.isNaN(sigma) ? SkinningService.defaultSigma(mesh) : sigma;
     }
 
     /** The canvas these settings mesh {@code argb} into ({@link CanvasBuilder#forPicture}). */

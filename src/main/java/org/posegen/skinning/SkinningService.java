@@ -11,7 +11,7 @@ import org.posegen.skeleton.SkeletonData;
  * position to each bone's rest segment. Work is split over the available cores.
  */
 public final class SkinningService {
-    /** Default sigma as a fraction of the skeleton's bounding-box diagonal. */
+    /** Default sigma as a fraction of the diagonal of the character's box (its canvas mesh's). */
     public static final double DEFAULT_SIGMA_FRACTION = 0.03;
     /** Vertices per parallel task. */
     private static final int CHUNK = 4096;
@@ -23,11 +23,23 @@ public final class SkinningService {
 
     /**
      * The default sigma in pixels: {@value #DEFAULT_SIGMA_FRACTION} of the diagonal of the box
-     * around all bones (about 25 px for the default 720 px tall character), at least 1 px.
+     * around the canvas mesh, at least 1 px. The canvas trims fully transparent squares (by
+     * default), so this is the character's opaque area to a cell, whatever the bones do: a joint
+     * dragged far away does not change every weight. (Before, the box was the bones'.)
      */
-    public static double defaultSigma(SkeletonData skeleton) {
-        double[] r = skeleton.bounds();
-        return Math.max(1.0, DEFAULT_SIGMA_FRACTION * Math.hypot(r[2] - r[0], r[3] - r[1]));
+    public static double defaultSigma(CanvasMesh mesh) {
+        float[] p = mesh.restPositions();
+        if (p.length == 0) {
+            return 1.0;
+        }
+        double x0 = Double.MAX_VALUE, y0 = Double.MAX_VALUE, x1 = -Double.MAX_VALUE, y1 = -Double.MAX_VALUE;
+        for (int i = 0; i < p.length; i += 2) {
+            x0 = Math.min(x0, p[i]);
+            x1 = Math.max(x1, p[i]);
+            y0 = Math.min(y0, p[i + 1]);
+            y1 = Math.max(y1, p[i + 1]);
+        }
+        return Math.max(1.0, DEFAULT_SIGMA_FRACTION * Math.hypot(x1 - x0, y1 - y0));
     }
 
     /**

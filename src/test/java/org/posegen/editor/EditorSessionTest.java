@@ -272,7 +272,7 @@ class EditorSessionTest {
         assertTrue(model.rigOperations().setSkinning(model.settings().withMethod(SkinningMethod.GAUSSIAN).withSigma(12)));
         assertEquals("Undo Auto skinning (gaussian, sigma 12.0 px)", model.undoName());
         thread.awaitBinding(model);
-        assertEquals(12, model.settings().effectiveSigma(model.rig()), 0);
+        assertEquals(12, model.settings().effectiveSigma(model.mesh()), 0);
         assertFalse(model.rigOperations().setSkinning(model.settings()), "the same settings are no edit");
         model.undo();
         model.undo();

@@ -91,7 +91,7 @@ class PaintedWeightsTest {
 
     @Test
     void sigma() {
-        discardsThenUndoRestores(REPLACED_GAUSSIAN, m -> m.rigOperations().setSkinning(m.settings().withSigma(m.settings().effectiveSigma(m.rig()) * 1.5)));
+        discardsThenUndoRestores(REPLACED_GAUSSIAN, m -> m.rigOperations().setSkinning(m.settings().withSigma(m.settings().effectiveSigma(m.mesh()) * 1.5)));
     }
 
     @Test

@@ -79,7 +79,7 @@ class SkinningControlsTest extends PoseDocumentTestBase {
         assertTrue(model.isBound());
         assertEquals(SkinningMethod.CONTOUR, model.character().settings().method());
         // The left hand's tip is far from the right arm both ways, but its weights must not come from the right.
-        assertEquals("Undo Auto skinning (contour, sigma " + String.format(java.util.Locale.ROOT, "%.1f", model.settings().effectiveSigma(model.rig()))
+        assertEquals("Undo Auto skinning (contour, sigma " + String.format(java.util.Locale.ROOT, "%.1f", model.settings().effectiveSigma(model.mesh()))
                 + " px)", model.undoName());
     }
 

@@ -27,7 +27,7 @@ public record WeightKey(CanvasMesh mesh, byte[] alphaMask, double[] geometry, Bi
             g[6 * b + 5] = d.reach();
         }
         BindSettings norm = new BindSettings(settings.method(), 0, settings.cell(), settings.trim());
-        return new WeightKey(mesh, alphaMask, g, norm, settings.effectiveSigma(rig));
+        return new WeightKey(mesh, alphaMask, g, norm, settings.effectiveSigma(mesh));
     }
 
     @Override

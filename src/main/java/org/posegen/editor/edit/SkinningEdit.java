@@ -18,7 +18,7 @@ public final class SkinningEdit extends DocumentEdit {
         super(document);
         this.before = document.settings();
         this.after = after;
-        this.sigmaShown = after.effectiveSigma(document.rig());
+        this.sigmaShown = after.effectiveSigma(document.mesh());
     }
 
     @Override

@@ -45,7 +45,7 @@ final class SkinningControls {
         SkinningMethod m = (SkinningMethod) method.getSelectedItem();
         double s = sigmaModel.getNumber().doubleValue();
         boolean untouched = Double.isNaN(model.settings().sigma())
-                && Math.abs(s - model.settings().effectiveSigma(model.rig())) < 0.05;
+                && Math.abs(s - model.settings().effectiveSigma(model.mesh())) < 0.05;
         commands.skinning().autoSkinning(m, untouched ? Double.NaN : s);
     }
 
@@ -70,7 +70,7 @@ final class SkinningControls {
     /** Asks for a sigma and binds with it (Gaussian). */
     void askSigma() {
         String s = commands.prompts().askText("Gaussian sigma", "Sigma in pixels (how far a bone's influence reaches):",
-                Commands.degrees(model.settings().effectiveSigma(model.rig())));
+                Commands.degrees(model.settings().effectiveSigma(model.mesh())));
         if (s != null) {
             sigmaModel.setValue(Numbers.positive(s, "sigma"));
             method.setSelectedItem(SkinningMethod.GAUSSIAN);
@@ -83,7 +83,7 @@ final class SkinningControls {
         updating = true;
         try {
             method.setSelectedItem(model.settings().method());
-            sigmaModel.setValue(Math.round(model.settings().effectiveSigma(model.rig()) * 10) / 10.0);
+            sigmaModel.setValue(Math.round(model.settings().effectiveSigma(model.mesh()) * 10) / 10.0);
             sigma.setEnabled(model.settings().method() != SkinningMethod.BINARY);
             blend.setSelectedItem(model.settings().blend());
             showInMenu();

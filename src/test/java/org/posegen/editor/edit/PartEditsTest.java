@@ -43,7 +43,7 @@ class PartEditsTest {
     private PartMap autoMap() {
         BufferedImage p = doc.picture();
         int w = p.getWidth(), h = p.getHeight();
-        return PartMapper.compute(p.getRGB(0, 0, w, h, null, 0, w), w, h, PartGroups.of(doc.rig()), doc.settings().effectiveSigma(doc.rig()));
+        return PartMapper.compute(p.getRGB(0, 0, w, h, null, 0, w), w, h, PartGroups.of(doc.rig()), doc.settings().effectiveSigma(doc.mesh()));
     }
 
     @Test
