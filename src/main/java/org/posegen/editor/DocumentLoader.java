@@ -69,7 +69,19 @@ public final class DocumentLoader {
 
     /** Opens a project file in pose mode, replacing the document and clearing the history. */
     public void openProject(Path file) {
-        Opened o = open(file);
+        openProject(file, null);
+    }
+
+    /**
+     * Opens a project file with another picture in place of the one it names (moved or lost): the
+     * rest of the project is kept, and the document counts as unsaved until saved with the new
+     * picture's path. {@code picture} null: the project's own.
+     *
+     * @return a notice for the user when something could not be kept (painted weights that do not
+     *         fit the new picture), else null
+     */
+    public String openProject(Path file, Path picture) {
+        Opened o = open(file, picture);
         Document doc = session.document();
         session.batch(() -> {
             session.replaceDocument(o.state(), Mode.POSE, file.toAbsolutePath());
@@ -84,7 +96,11 @@ public final class DocumentLoader {
                     doc.setPartLabels(doc.partKey(), o.partLabels());
                 }
             }));
+            if (picture != null) {
+                session.unsaved();
+            }
         });
+        return o.notice();
     }
 
     /** Saves the document as a project file and remembers it as the session's project. */
@@ -96,9 +112,11 @@ public final class DocumentLoader {
 
     /**
      * A project read from its file: the document, the painted weights it holds (or null), its clip,
-     * whether its body parts are on, and its part map's labels (or null for the automatic map).
+     * whether its body parts are on, its part map's labels (or null for the automatic map), and a
+     * notice of what could not be kept (or null).
      */
-    public record Opened(DocumentState state, Weights painted, Timeline clip, boolean parts, short[] partLabels) {
+    public record Opened(DocumentState state, Weights painted, Timeline clip, boolean parts, short[] partLabels,
+                         String notice) {
     }
 
     /**
@@ -153,19 +171,61 @@ public final class DocumentLoader {
      * @throws InputException naming the project or picture file and the problem
      */
     public static Opened open(Path file) {
+        return open(file, null);
+    }
+
+    /**
+     * Reads a project file with {@code picture} in place of the picture it names (null: its own).
+     * Painted weights that do not fit another picture's canvas are left out, with a notice.
+     *
+     * @throws InputException naming the project or picture file and the problem
+     */
+    public static Opened open(Path file, Path picture) {
         ProjectIO.Project p = ProjectIO.read(file);
+        Path pic = picture == null ? p.picture() : picture.toAbsolutePath().normalize();
         BufferedImage img;
         try {
-            img = PictureIO.read(p.picture());
+            img = PictureIO.read(pic);
         } catch (InputException e) {
-            throw new InputException(file, "its picture " + e.getMessage(), e);
+            throw picture == null ? new InputException(file, "its picture " + e.getMessage(), e) : e;
         }
-        CanvasMesh m = canvas(p.picture(), img, p.settings());
+        CanvasMesh m = canvas(pic, img, p.settings());
         LocalPose pose = PoseIO.localPose(file, p.rig(), p.pose());
-        Weights w = p.weights() == null ? null : WeightsIO.fromJson(file, p.weights(), p.rig(), m);
+        Weights w = null;
+        String notice = null;
+        if (p.weights() != null) {
+            try {
+                w = WeightsIO.fromJson(file, p.weights(), p.rig(), m);
+            } catch (InputException e) {
+                if (picture == null) {
+                    throw e;
+                }
+                notice = "The painted weights of " + file.getFileName() + " do not fit " + pic.getFileName()
+                        + "; the weights are computed afresh";
+            }
+        }
         Timeline clip = p.clip() != null ? p.clip() : Timeline.empty(null);
-        short[] labels = p.partMap() == null ? null : PartMapIO.labels(file, p.partMap(), PartGroups.of(p.rig()).names(), img);
-        return new Opened(new DocumentState(img, p.picture(), m, p.rig(), p.settings(), pose), w, clip, p.parts(), labels);
+        short[] labels = null;
+        if (p.partMap() != null) {
+            try {
+                labels = PartMapIO.labels(file, p.partMap(), PartGroups.of(p.rig()).names(), img);
+            } catch (InputException e) {
+                if (picture == null) {
+                    throw e;
+                }
+                notice = (notice == null ? "" : notice + ". ") + "The part map of " + file.getFileName() + " does not fit "
+                        + pic.getFileName() + "; the parts are found afresh";
+            }
+        }
+        return new Opened(new DocumentState(img, pic, m, p.rig(), p.settings(), pose), w, clip, p.parts(), labels, notice);
+    }
+
+    /**
+     * The picture file a failure of {@link #open(Path)} is about, when the project itself was fine
+     * but its picture is missing or unreadable (the user may locate it); else null.
+     */
+    public static Path unreadablePicture(InputException e) {
+        return e.getMessage().contains(": its picture ") && e.getCause() instanceof InputException pe ? pe.file() : null;
     }
 
     /**

@@ -472,6 +472,11 @@ public final class EditorSession implements AutoCloseable {
         }
     }
 
+    /** The document differs from its project file (e.g. its picture was located elsewhere): saving is due. */
+    void unsaved() {
+        history.markUnreachable();
+    }
+
     /** The project file is now {@code file} and the document as saved there (after a save). */
     void saved(Path file) {
         projectFile = file.toAbsolutePath();

@@ -40,6 +40,11 @@ final class History extends UndoManager {
         }
     }
 
+    /** Forgets the saved state: no state of the history is the saved one any more. */
+    void markUnreachable() {
+        savePoint = UNREACHABLE;
+    }
+
     /** True in the saved state. */
     boolean atSavePoint() {
         return current() == savePoint;

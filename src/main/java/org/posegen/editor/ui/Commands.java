@@ -18,7 +18,6 @@ import org.posegen.editor.tools.PartCutTool;
 import org.posegen.editor.tools.RotateTool;
 import org.posegen.editor.tools.Tool;
 import org.posegen.editor.tools.WeightBrushTool;
-import org.posegen.io.Home;
 
 /**
  * What the editor's actions do, grouped by menu: {@link #file()}, {@link #skeleton()},
@@ -58,10 +57,6 @@ final class Commands {
         this.model = model;
         this.view = view;
         this.prompts = prompts;
-        Path pic = model.document().picturePath();
-        if (pic != null && !pic.toAbsolutePath().startsWith(Home.dir().toAbsolutePath())) {
-            folders.used(RecentFolders.Kind.PICTURE, pic); // the picture opened with the editor: import from there
-        }
         this.pose = new PoseCommands(this);
         this.timeline = new TimelineCommands(this);
     }
@@ -130,9 +125,14 @@ final class Commands {
         return folders;
     }
 
-    /** The folder a dialog for this kind of file starts in (see {@link RecentFolders#folderFor}). */
-    Path folderFor(RecentFolders.Kind kind) {
-        return folders.folderFor(kind, model.projectFile());
+    /** The folder a dialog opening this kind of file starts in (see {@link RecentFolders#folderFor}). */
+    Path openFolder(RecentFolders.Kind kind) {
+        return folders.folderFor(kind, RecentFolders.Purpose.OPEN, model.projectFile(), model.document().picturePath());
+    }
+
+    /** The folder a dialog saving this kind of file starts in: never the installation's assets or poses. */
+    Path saveFolder(RecentFolders.Kind kind) {
+        return folders.folderFor(kind, RecentFolders.Purpose.SAVE, model.projectFile(), model.document().picturePath());
     }
 
     /** The name saved and exported files are derived from: the project's, else the picture's. */

@@ -60,7 +60,8 @@ public final class EditorApp {
     /**
      * Opens the editor and returns when its window has been closed.
      *
-     * @throws InputException for a bad picture or project file
+     * A bad picture or project file opens the default character and a dialog about the file.
+     *
      * @throws IllegalStateException when there is no display or no usable OpenGL
      */
     public static void launch(Options o) {
@@ -79,10 +80,14 @@ public final class EditorApp {
         onEdt(() -> {
             FlatDarkLaf.setup();
             try {
-                EditorWindow w = open(o);
+                Started s = open(o);
+                EditorWindow w = s.window();
                 w.setOnClosed(closed::countDown);
                 w.setVisible(true);
                 window.set(w);
+                if (s.afterShown() != null) {
+                    SwingUtilities.invokeLater(s.afterShown());
+                }
             } catch (RuntimeException e) {
                 failure.set(e);
                 closed.countDown();
@@ -104,35 +109,87 @@ public final class EditorApp {
         }
     }
 
-    /** Builds the model and window for the options; on the event thread. */
-    static EditorWindow open(Options o) {
+    /**
+     * A window opened for the options, and what it does once it shows: for a start-up file that
+     * could not be opened, the dialog about it (null when there is nothing to do).
+     */
+    record Started(EditorWindow window, Runnable afterShown) {
+    }
+
+    /**
+     * Builds the model and window for the options; on the event thread. A bad start-up file opens
+     * the default character instead, and the window then names the file and the problem in a dialog
+     * (started from a file manager, there is no terminal to read): for a project whose picture is
+     * missing it offers to locate the picture (see {@link FileCommands#openProjectIO}).
+     */
+    static Started open(Options o) {
         EditorSession model;
         if (o.dense()) {
             model = new EditorSession(SwingUtilities::invokeLater, denseDocument(), Mode.POSE);
             model.bindNow();
         } else if (o.file() == null) {
-            model = new EditorSession(SwingUtilities::invokeLater, defaultDocument(), Mode.POSE);
-            model.bindNow();
-        } else if (o.file().getFileName().toString().toLowerCase(Locale.ROOT).endsWith("." + ProjectIO.EXTENSION)) {
-            model = new EditorSession(SwingUtilities::invokeLater, defaultDocument(), Mode.POSE);
-            try {
-                model.loader().openProject(o.file());
-                model.bindNow();
-            } catch (RuntimeException e) {
-                model.close();
-                throw e;
-            }
+            model = defaultSession();
         } else {
-            DocumentLoader.Started start = pictureDocument(o.file());
-            model = new EditorSession(SwingUtilities::invokeLater, start.state(), Mode.FIT);
-            model.loader().showFit(start.fit());
+            try {
+                model = openFile(o.file());
+            } catch (InputException e) {
+                System.err.println("posegen: " + e.getMessage());
+                EditorWindow w = new EditorWindow(defaultSession());
+                return new Started(w, () -> reportStartupFile(w, o.file(), e));
+            }
         }
         EditorWindow w = new EditorWindow(model);
         String notice = model.takeNotice();
         if (notice != null) {
             w.showStatus(notice);
         }
-        return w;
+        return new Started(w, null);
+    }
+
+    private static EditorSession defaultSession() {
+        EditorSession model = new EditorSession(SwingUtilities::invokeLater, defaultDocument(), Mode.POSE);
+        model.bindNow();
+        return model;
+    }
+
+    /** A session on a picture (fit mode) or a project (pose mode). @throws InputException for a bad file */
+    private static EditorSession openFile(Path file) {
+        if (!isProject(file)) {
+            DocumentLoader.Started start = pictureDocument(file);
+            EditorSession model = new EditorSession(SwingUtilities::invokeLater, start.state(), Mode.FIT);
+            model.loader().showFit(start.fit());
+            return model;
+        }
+        EditorSession model = new EditorSession(SwingUtilities::invokeLater, defaultDocument(), Mode.POSE);
+        try {
+            model.loader().openProject(file);
+            model.bindNow();
+            return model;
+        } catch (RuntimeException e) {
+            model.close();
+            throw e;
+        }
+    }
+
+    private static boolean isProject(Path file) {
+        Path n = file.getFileName();
+        return n != null && n.toString().toLowerCase(Locale.ROOT).endsWith("." + ProjectIO.EXTENSION);
+    }
+
+    /**
+     * Once the window shows the default character in place of a bad start-up file: a project whose
+     * picture is missing is opened again with the offer to locate it; any other problem is shown.
+     */
+    static void reportStartupFile(EditorWindow w, Path file, InputException e) {
+        Commands c = w.commands();
+        String name = file.getFileName() == null ? file.toString() : file.getFileName().toString();
+        new EditorAction("Open " + name, null, null, null, c.prompts(), () -> {
+            if (isProject(file) && DocumentLoader.unreadablePicture(e) != null) {
+                c.file().openProjectIO(file);
+            } else {
+                throw e;
+            }
+        }).perform();
     }
 
     /** The default character and its fitted rig, from the installation's assets. */

@@ -44,7 +44,7 @@ final class ExportCommands {
 
     void exportPng() {
         c.pose().animator().stop(); // export the pose itself, not a moment of the tween into it
-        Path suggestion = c.folderFor(RecentFolders.Kind.EXPORT).resolve(c.baseName() + "_posed.png");
+        Path suggestion = c.saveFolder(RecentFolders.Kind.EXPORT).resolve(c.baseName() + "_posed.png");
         ExportOptions defaults = new ExportOptions(1, false, false);
         int[] picture = {c.model().picture().getWidth(), c.model().picture().getHeight()};
         FrameView fit = Exports.view(c.model(), FrameView.Bounds.FIT);
@@ -86,7 +86,7 @@ final class ExportCommands {
         String prefix = hasClip ? fileSafe(tl.name()) : "frame";
         // The folder of the last PNG or animation export, else a new frames folder in the project's or home folder.
         Path folder = c.folders().last(RecentFolders.Kind.EXPORT);
-        Path out = folder != null ? folder : c.folderFor(RecentFolders.Kind.EXPORT).resolve(c.baseName() + "_frames");
+        Path out = folder != null ? folder : c.saveFolder(RecentFolders.Kind.EXPORT).resolve(c.baseName() + "_frames");
         String target = poses().isEmpty() ? REST_POSE : poses().get(poses().size() > 4 ? 4 : 0).label();
         FrameView.Bounds bounds = FrameView.Bounds.PICTURE;
         if (hasClip) {

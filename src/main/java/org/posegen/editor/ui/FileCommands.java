@@ -4,8 +4,10 @@ import java.nio.file.Path;
 
 import org.posegen.editor.AutoFit;
 import org.posegen.editor.BackgroundRemoval;
+import org.posegen.editor.DocumentLoader;
 import org.posegen.editor.EditorSession;
 import org.posegen.editor.RecentFolders;
+import org.posegen.io.InputException;
 import org.posegen.io.ProjectIO;
 import org.posegen.io.RigIO;
 import org.posegen.picture.FlatBackground;
@@ -32,7 +34,7 @@ final class FileCommands {
     }
 
     void importPicture() {
-        Path f = c.prompts().openFile("Import picture", Prompts.FileKind.PICTURE, c.folderFor(RecentFolders.Kind.PICTURE));
+        Path f = c.prompts().openFile("Import picture", Prompts.FileKind.PICTURE, c.openFolder(RecentFolders.Kind.PICTURE));
         if (f != null) {
             importPicture(f);
         }
@@ -73,20 +75,55 @@ final class FileCommands {
         if (!confirmDiscard("opening another project")) {
             return;
         }
-        Path f = c.prompts().openFile("Open project", Prompts.FileKind.PROJECT, c.folderFor(RecentFolders.Kind.PROJECT));
+        Path f = c.prompts().openFile("Open project", Prompts.FileKind.PROJECT, c.openFolder(RecentFolders.Kind.PROJECT));
         if (f != null) {
             openProjectIO(f);
         }
     }
 
-    /** Opens a project without asking about unsaved changes (the caller has). */
+    /**
+     * Opens a project without asking about unsaved changes (the caller has). When its picture is
+     * missing or unreadable, offers to locate it (and again while the one chosen cannot be read)
+     * and keeps the rest of the project; declined, the open document stays as it was.
+     */
     void openProjectIO(Path f) {
         c.view().cancelGesture();
-        model().loader().openProject(f);
+        Path picture = null;
+        String notice;
+        while (true) {
+            try {
+                notice = model().loader().openProject(f, picture);
+                break;
+            } catch (InputException e) {
+                Path bad = picture != null && picture.equals(e.file()) ? picture : DocumentLoader.unreadablePicture(e);
+                if (bad == null) {
+                    throw e;
+                }
+                picture = locatePicture(f, e);
+                if (picture == null) {
+                    c.status("Did not open " + f.getFileName() + ": its picture " + bad.getFileName() + " cannot be read");
+                    return;
+                }
+            }
+        }
         c.folders().used(RecentFolders.Kind.PROJECT, f);
+        c.folders().used(RecentFolders.Kind.PICTURE, picture);
         c.setTool(c.lastRotateTool());
         c.view().fitPicture();
-        c.status("Opened " + f.getFileName());
+        c.status(picture == null ? "Opened " + f.getFileName()
+                : "Opened " + f.getFileName() + " with the picture " + picture.getFileName() + "; save the project to keep it"
+                + (notice == null ? "" : ". " + notice));
+    }
+
+    /** Asks whether to locate a project's picture, then for the file; null if declined or cancelled. */
+    private Path locatePicture(Path project, InputException problem) {
+        String q = SwingPrompts.message(problem) + "\n\nLocate the picture? The project's rig, skinning settings, pose"
+                + " and painted weights are kept.";
+        if (!c.prompts().confirm("Picture not found", q)) {
+            return null;
+        }
+        Path folder = project.toAbsolutePath().getParent();
+        return c.prompts().openFile("Locate the picture of " + project.getFileName(), Prompts.FileKind.PICTURE, folder);
     }
 
     /** Saves to the project file, asking for one if there is none. @return whether it was saved */
@@ -102,7 +139,7 @@ final class FileCommands {
     boolean saveProjectAs() {
         String name = model().projectFile() != null ? model().projectFile().getFileName().toString()
                 : c.baseName() + "." + ProjectIO.EXTENSION;
-        Path suggestion = c.folderFor(RecentFolders.Kind.PROJECT).resolve(name);
+        Path suggestion = c.saveFolder(RecentFolders.Kind.PROJECT).resolve(name);
         Path f = c.prompts().saveFile("Save project as", Prompts.FileKind.PROJECT, suggestion);
         if (f == null) {
             return false;
@@ -135,7 +172,7 @@ final class FileCommands {
     }
 
     void loadRig() {
-        Path f = c.prompts().openFile("Load rig", Prompts.FileKind.RIG, c.folderFor(RecentFolders.Kind.RIG));
+        Path f = c.prompts().openFile("Load rig", Prompts.FileKind.RIG, c.openFolder(RecentFolders.Kind.RIG));
         if (f == null) {
             return;
         }
@@ -147,7 +184,7 @@ final class FileCommands {
     }
 
     void saveRig() {
-        Path suggestion = c.folderFor(RecentFolders.Kind.RIG).resolve(c.baseName() + ".rig.json");
+        Path suggestion = c.saveFolder(RecentFolders.Kind.RIG).resolve(c.baseName() + ".rig.json");
         Path f = c.prompts().saveFile("Save rig", Prompts.FileKind.RIG, suggestion);
         if (f != null) {
             RigIO.write(f, model().rig());
