@@ -9,7 +9,7 @@ import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.posegen.animation.Ease;
 import org.posegen.animation.ResolvedClip;
-import org.posegen.io.AtomicFiles;
+import org.posegen.io.FileSet;
 import org.posegen.scene.RiggedCharacter;
 import org.posegen.skeleton.SkeletonData;
 
@@ -30,8 +30,13 @@ public final class DragonBonesExporter {
     private DragonBonesExporter() {
     }
 
-    /** Writes STEM_ske.json ({@code out}) with STEM_tex.json and STEM_tex.png; returns the files, main last. */
+    /** Writes STEM_ske.json ({@code out}) with STEM_tex.json and STEM_tex.png, as one set; returns the files, main last. */
     public static List<Path> write(ExportJob job, Path out) {
+        return ExportFormat.DRAGONBONES.write(job, out);
+    }
+
+    /** Writes STEM_tex.png, STEM_tex.json and {@code out} (STEM_ske.json) into the set. */
+    static List<Path> write(ExportJob job, Path out, FileSet set) {
         List<Path> files = ExportFormat.DRAGONBONES.files(out);
         Path png = files.get(0), tex = files.get(1);
         String stem = png.getFileName().toString().replaceAll("_tex\\.png$", "");
@@ -43,9 +48,9 @@ public final class DragonBonesExporter {
         atlas.put("width", w);
         atlas.put("height", h);
         atlas.putArray("SubTexture").addObject().put("name", stem).put("x", 0).put("y", 0).put("width", w).put("height", h);
-        AtomicFiles.write(png, ExportTexture.png(mesh));
-        AtomicFiles.write(tex, SpineExporter.compact(atlas));
-        AtomicFiles.write(out, SpineExporter.compact(skeleton(job, mesh, stem)));
+        set.write(png, ExportTexture.png(mesh));
+        set.write(tex, SpineExporter.compact(atlas));
+        set.write(out, SpineExporter.compact(skeleton(job, mesh, stem)));
         return List.of(png, tex, out);
     }
 

@@ -3,6 +3,9 @@ package org.posegen.export;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
+import java.util.function.BooleanSupplier;
+
+import org.posegen.io.FileSet;
 
 /** The engine formats Posegen exports, and how each names its files from {@code --out}. */
 public enum ExportFormat {
@@ -57,13 +60,32 @@ public enum ExportFormat {
 
     /** Writes the job in this format to the main file for {@code out}; returns the files written, main last. */
     public List<Path> write(ExportJob job, Path out) {
+        return write(job, out, null);
+    }
+
+    /**
+     * Writes the job in this format to the main file for {@code out} and the files beside it, as one
+     * {@link FileSet}: a failure or a cancel leaves all the old files, success puts all the new ones.
+     *
+     * @param cancelled polled between the files (null: never); true throws
+     *                  {@link java.util.concurrent.CancellationException}
+     * @return the files written, main last
+     */
+    public List<Path> write(ExportJob job, Path out, BooleanSupplier cancelled) {
         Path main = mainFile(out);
-        return switch (this) {
-            case GLTF -> GltfExporter.writeGltf(job, main);
-            case GLB -> GltfExporter.writeGlb(job, main);
-            case SPINE -> SpineExporter.write(job, main);
-            case DRAGONBONES -> DragonBonesExporter.write(job, main);
-        };
+        try (FileSet set = FileSet.begin(cancelled)) {
+            List<Path> files = switch (this) {
+                case GLTF -> GltfExporter.writeGltf(job, main, set);
+                case GLB -> {
+                    set.write(main, GltfExporter.glb(job));
+                    yield List.of(main);
+                }
+                case SPINE -> SpineExporter.write(job, main, set);
+                case DRAGONBONES -> DragonBonesExporter.write(job, main, set);
+            };
+            set.commit();
+            return files;
+        }
     }
 
     @Override

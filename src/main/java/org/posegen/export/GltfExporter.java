@@ -11,7 +11,7 @@ import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.posegen.animation.ResolvedClip;
-import org.posegen.io.AtomicFiles;
+import org.posegen.io.FileSet;
 import org.posegen.io.Json;
 import org.posegen.scene.RiggedCharacter;
 import org.posegen.skeleton.SkeletonData;
@@ -36,21 +36,25 @@ public final class GltfExporter {
     record Asset(ObjectNode json, byte[] bin, byte[] png) {
     }
 
-    /** Writes {@code out} (X.gltf) with X.bin and X.png beside it; returns the files written, main file last. */
+    /** Writes {@code out} (X.gltf) with X.bin and X.png beside it, as one set; returns the files written, main file last. */
     public static List<Path> writeGltf(ExportJob job, Path out) {
-        String base = ExportFiles.baseName(out);
-        Path bin = out.resolveSibling(base + ".bin"), png = out.resolveSibling(base + ".png");
-        Asset a = build(job, false, ExportFiles.uri(bin.getFileName().toString()), ExportFiles.uri(png.getFileName().toString()));
-        AtomicFiles.write(png, a.png());
-        AtomicFiles.write(bin, a.bin());
-        AtomicFiles.write(out, Json.bytes(a.json()));
-        return List.of(png, bin, out);
+        return ExportFormat.GLTF.write(job, out);
     }
 
     /** Writes {@code out} as one binary .glb with the picture embedded; returns the file written. */
     public static List<Path> writeGlb(ExportJob job, Path out) {
-        AtomicFiles.write(out, glb(job));
-        return List.of(out);
+        return ExportFormat.GLB.write(job, out);
+    }
+
+    /** Writes X.png, X.bin and {@code out} (X.gltf) into the set. */
+    static List<Path> writeGltf(ExportJob job, Path out, FileSet set) {
+        String base = ExportFiles.baseName(out);
+        Path bin = out.resolveSibling(base + ".bin"), png = out.resolveSibling(base + ".png");
+        Asset a = build(job, false, ExportFiles.uri(bin.getFileName().toString()), ExportFiles.uri(png.getFileName().toString()));
+        set.write(png, a.png());
+        set.write(bin, a.bin());
+        set.write(out, Json.bytes(a.json()));
+        return List.of(png, bin, out);
     }
 
     /** The .glb bytes of a job. */

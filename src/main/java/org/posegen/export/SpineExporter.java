@@ -11,7 +11,7 @@ import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.posegen.animation.Ease;
 import org.posegen.animation.ResolvedClip;
-import org.posegen.io.AtomicFiles;
+import org.posegen.io.FileSet;
 import org.posegen.io.Json;
 import org.posegen.scene.RiggedCharacter;
 import org.posegen.skeleton.SkeletonData;
@@ -31,16 +31,21 @@ public final class SpineExporter {
     private SpineExporter() {
     }
 
-    /** Writes OUT.json (the main file, {@code out}) with OUT.atlas and OUT.png beside it; returns the files, main last. */
+    /** Writes OUT.json (the main file, {@code out}) with OUT.atlas and OUT.png beside it, as one set; returns the files, main last. */
     public static List<Path> write(ExportJob job, Path out) {
+        return ExportFormat.SPINE.write(job, out);
+    }
+
+    /** Writes OUT.png, OUT.atlas and {@code out} (OUT.json) into the set. */
+    static List<Path> write(ExportJob job, Path out, FileSet set) {
         String base = ExportFiles.baseName(out);
         Path atlas = out.resolveSibling(base + ".atlas"), png = out.resolveSibling(base + ".png");
         ExportMesh mesh = ExportMesh.of(job);
         ObjectNode json = skeleton(job, mesh, base);
-        AtomicFiles.write(png, ExportTexture.png(mesh));
-        AtomicFiles.write(atlas, atlas(png.getFileName().toString(), base, mesh.texture().getWidth(), mesh.texture().getHeight())
+        set.write(png, ExportTexture.png(mesh));
+        set.write(atlas, atlas(png.getFileName().toString(), base, mesh.texture().getWidth(), mesh.texture().getHeight())
                 .getBytes(StandardCharsets.UTF_8));
-        AtomicFiles.write(out, compact(json));
+        set.write(out, compact(json));
         return List.of(png, atlas, out);
     }
 

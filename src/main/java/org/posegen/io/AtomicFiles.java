@@ -43,6 +43,26 @@ public final class AtomicFiles {
      * (and its owner, where the user may set it).
      */
     public static void write(Path target, Content content) {
+        Path abs = checkedTarget(target);
+        Path tmp = writeTemporary(target, abs, content);
+        try {
+            moveIntoPlace(tmp, abs);
+            TempFiles.release(tmp);
+        } catch (IOException e) {
+            throw new InputException(target, "cannot write (" + IoReasons.of(e) + ")", e);
+        } finally {
+            if (Files.exists(tmp, java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
+                TempFiles.delete(tmp);
+            }
+            TempFiles.release(tmp);
+        }
+    }
+
+    /**
+     * The file a write of {@code target} replaces, checked: a symbolic link's own target, not a pipe,
+     * device, folder or write-protected file, in a writable folder.
+     */
+    static Path checkedTarget(Path target) {
         Names.requireUsable(target, "output");
         Path abs = target.toAbsolutePath();
         if (Files.isSymbolicLink(abs)) {
@@ -54,25 +74,38 @@ public final class AtomicFiles {
         }
         OutputTarget.requireReplaceable(abs);
         OutputTarget.requireFolder(abs.getParent(), target);
+        return abs;
+    }
+
+    /**
+     * Writes {@code content} to a fresh temporary file beside {@code abs} with the permissions
+     * {@code abs} has (or a new file's) and returns it; nothing is left when it fails.
+     */
+    static Path writeTemporary(Path target, Path abs, Content content) {
         Path tmp = TempFiles.reserve(abs.getParent(), "tmp");
+        boolean done = false;
         try {
             try (OutputStream out = Files.newOutputStream(tmp, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE)) {
                 content.writeTo(out);
             }
             copyOwnerAndPermissions(tmp, abs);
-            try {
-                Files.move(tmp, abs, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(tmp, abs, StandardCopyOption.REPLACE_EXISTING);
-            }
-            TempFiles.release(tmp);
+            done = true;
+            return tmp;
         } catch (IOException e) {
             throw new InputException(target, "cannot write (" + IoReasons.of(e) + ")", e);
         } finally {
-            if (Files.exists(tmp, java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
+            if (!done) {
                 TempFiles.delete(tmp);
             }
-            TempFiles.release(tmp);
+        }
+    }
+
+    /** Renames a temporary file over its target (atomically where the file system can). */
+    static void moveIntoPlace(Path tmp, Path abs) throws IOException {
+        try {
+            Files.move(tmp, abs, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+        } catch (AtomicMoveNotSupportedException e) {
+            Files.move(tmp, abs, StandardCopyOption.REPLACE_EXISTING);
         }
     }
 

@@ -4,7 +4,6 @@ import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -165,12 +164,7 @@ public final class FrameSequence implements AutoCloseable {
             for (int k = 1; k <= count; k++) {
                 Path src = mark.resolve(name(prefix, k, digits, ext));
                 if (Files.exists(src)) {
-                    try {
-                        Files.move(src, folder.resolve(src.getFileName()), StandardCopyOption.ATOMIC_MOVE,
-                                StandardCopyOption.REPLACE_EXISTING);
-                    } catch (AtomicMoveNotSupportedException e) {
-                        Files.move(src, folder.resolve(src.getFileName()), StandardCopyOption.REPLACE_EXISTING);
-                    }
+                    AtomicFiles.moveIntoPlace(src, folder.resolve(src.getFileName()));
                 }
             }
             TempFiles.deleteTree(mark);

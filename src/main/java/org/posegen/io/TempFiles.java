@@ -24,7 +24,7 @@ import java.util.regex.Pattern;
  * (killed with -9, power cut), so none survives the next run.
  */
 public final class TempFiles {
-    private static final Pattern NAME = Pattern.compile("\\.posegen-([0-9a-f]{8})-([0-9a-f]{4})\\.(tmp|frames|commit)");
+    private static final Pattern NAME = Pattern.compile("\\.posegen-([0-9a-f]{8})-([0-9a-f]{4})\\.(tmp|frames|commit|set)");
     private static final long PID = ProcessHandle.current().pid();
     private static final AtomicInteger SEQ = new AtomicInteger();
     private static final Set<Path> LIVE = ConcurrentHashMap.newKeySet();
@@ -33,7 +33,10 @@ public final class TempFiles {
     private TempFiles() {
     }
 
-    /** A fresh temporary name in {@code dir} (not created), registered for deletion at exit; {@code kind} is "tmp" or "frames". */
+    /**
+     * A fresh temporary name in {@code dir} (not created), registered for deletion at exit; {@code kind}
+     * is "tmp", "frames" or "set" (a {@link FileSet}'s commit record).
+     */
     static Path reserve(Path dir, String kind) {
         hook();
         sweep(dir);
@@ -77,22 +80,49 @@ public final class TempFiles {
         if (dir == null || !Files.isDirectory(dir)) {
             return 0;
         }
+        java.util.List<Path> stale = new java.util.ArrayList<>();
         try (DirectoryStream<Path> ds = Files.newDirectoryStream(dir, ".posegen-*")) {
             for (Path p : ds) {
                 Matcher m = NAME.matcher(p.getFileName().toString());
-                if (!m.matches() || LIVE.contains(p) || alive(Long.parseLong(m.group(1), 16), p)) {
-                    continue;
+                if (m.matches() && !LIVE.contains(p) && !alive(Long.parseLong(m.group(1), 16), p)) {
+                    stale.add(p);
                 }
-                if (m.group(3).equals("commit")) {
-                    FrameSequence.finishCommit(p);
-                }
-                delete(p);
-                removed++;
             }
         } catch (IOException ignored) {
             // an unreadable folder: the write that follows reports it
         }
+        // committed runs first: their temporary files are the new content, to be moved, not deleted
+        stale.sort(java.util.Comparator.comparing(p -> !isCommitted(p)));
+        for (Path p : stale) {
+            if (finishCommitted(p)) {
+                delete(p);
+                removed++;
+            }
+        }
         return removed;
+    }
+
+    /** A committed frame sequence's folder or a committed file set's record. */
+    private static boolean isCommitted(Path p) {
+        String n = p.getFileName().toString();
+        return n.endsWith(".commit") || FileSet.isRecord(p);
+    }
+
+    /**
+     * Finishes the moves of a committed frame sequence or file set (nothing to do for other
+     * temporary files); false when it could not, and the record stays for a later run.
+     */
+    private static boolean finishCommitted(Path p) {
+        try {
+            if (p.getFileName().toString().endsWith(".commit")) {
+                FrameSequence.finishCommit(p);
+            } else if (FileSet.isRecord(p)) {
+                FileSet.finish(p);
+            }
+            return true;
+        } catch (IOException | RuntimeException e) {
+            return false; // what could be moved was; the rest waits for the next run
+        }
     }
 
     /** True when the process that made {@code p} may still run: its id is alive and started before the file was made. */
@@ -120,11 +150,17 @@ public final class TempFiles {
         synchronized (TempFiles.class) {
             if (!hooked) {
                 Runtime.getRuntime().addShutdownHook(new Thread(() -> {
-                    for (Path p : LIVE.toArray(new Path[0])) {
-                        if (p.getFileName().toString().endsWith(".commit")) {
-                            FrameSequence.finishCommit(p); // a complete run being moved into place: finish it
+                    Path[] live = LIVE.toArray(new Path[0]);
+                    java.util.List<Path> unfinished = new java.util.ArrayList<>();
+                    for (Path p : live) {
+                        if (isCommitted(p) && !finishCommitted(p)) { // a complete run being moved into place: finish it
+                            unfinished.add(p);
                         }
-                        delete(p);
+                    }
+                    for (Path p : live) { // an unfinished set's content waits in .tmp files for the next run
+                        if (!unfinished.contains(p) && (unfinished.isEmpty() || !p.toString().endsWith(".tmp"))) {
+                            delete(p);
+                        }
                     }
                 }, "posegen-temp-cleanup"));
                 hooked = true;

@@ -30,16 +30,17 @@ import org.posegen.testutil.GlTestSupport;
 import org.posegen.testutil.TestRigs;
 
 /**
- * Real {@code posegen render} and {@code animate} processes and an editor-save loop, killed with
- * SIGKILL ({@code destroyForcibly}) at random moments, 50 times in all: the target is always the
- * complete old or the complete new file (or frame set), never a partial or a mix, and no temporary
- * file survives the next run.
+ * Real {@code posegen render}, {@code animate} and {@code export} processes and an editor-save loop,
+ * killed with SIGKILL ({@code destroyForcibly}) at random moments, 62 times in all: the target is
+ * always the complete old or the complete new file (or frame set, or set of exported files), never
+ * a partial or a mix, and no temporary file survives the next run.
  */
 @Execution(ExecutionMode.CONCURRENT) // the kill sequences mostly wait on their processes: run them side by side
 class InterruptedWriteTest {
     static final int RENDER_KILLS = 18;
     static final int ANIMATE_KILLS = 16;
     static final int SAVE_KILLS = 16;
+    static final int EXPORT_KILLS = 12;
 
     /** Short-lived processes start faster with the client compiler and the serial collector. */
     static final List<String> QUICK_JVM = List.of("-XX:TieredStopAtLevel=1", "-XX:+UseSerialGC");
@@ -186,6 +187,56 @@ class InterruptedWriteTest {
             assertEquals(List.of(), temporaries(folder), "no temporary file survives the next run");
         }
         System.out.println("kill test animate: " + ANIMATE_KILLS + " kills, old run kept " + sawOld + ", new run complete " + sawNew);
+    }
+
+    /** The three files of a glTF export, by name. */
+    private static Map<String, byte[]> exportSet(Path folder) throws IOException {
+        Map<String, byte[]> m = new TreeMap<>();
+        for (String n : List.of("hero.gltf", "hero.bin", "hero.png")) {
+            Path p = folder.resolve(n);
+            if (Files.exists(p)) {
+                m.put(n, Files.readAllBytes(p));
+            }
+        }
+        return m;
+    }
+
+    @Test
+    void aKilledEngineExportLeavesOneCompleteSet() throws Exception {
+        Path out = dir.resolve("export");
+        Files.createDirectories(out);
+        Path target = out.resolve("hero.gltf");
+        Path otherPicture = dir.resolve("other.png");
+        AtomicFiles.writePng(otherPicture, TestRigs.pictureOf(TestRigs.biped(), 360, 520));
+        List<String> oldRun = new ArrayList<>(posegen("export", "--format", "gltf", "--max-influences", "1",
+                "--out", target.toString()));
+        oldRun.set(oldRun.indexOf(picture.toString()), otherPicture.toString());
+        List<String> newRun = posegen("export", "--format", "gltf", "--pose", "wave", "--out", target.toString());
+        runFully(oldRun);
+        Map<String, byte[]> old = exportSet(out);
+        long full = runFully(newRun);
+        Map<String, byte[]> fresh = exportSet(out);
+        for (String n : old.keySet()) {
+            assertTrue(!Arrays.equals(old.get(n), fresh.get(n)), n + " differs between the two runs");
+        }
+        int sawOld = 0, sawNew = 0;
+        for (int i = 0; i < EXPORT_KILLS; i++) {
+            for (var e : old.entrySet()) {
+                Files.write(out.resolve(e.getKey()), e.getValue());
+            }
+            killSomewhere(newRun, full);
+            TempFiles.sweep(out); // the next run first finishes a commit the kill cut short
+            Map<String, byte[]> now = exportSet(out);
+            if (same(now, old)) {
+                sawOld++;
+            } else if (same(now, fresh)) {
+                sawNew++;
+            } else {
+                fail("kill " + i + ": the three files are not all from one run");
+            }
+            assertEquals(List.of(), temporaries(out), "no temporary file survives the next run");
+        }
+        System.out.println("kill test export: " + EXPORT_KILLS + " kills, old set kept " + sawOld + ", new set complete " + sawNew);
     }
 
     @Test
