@@ -97,7 +97,7 @@ public final class DocumentLoader {
                 }
             }));
             if (picture != null) {
-                session.unsaved();
+                session.saved(file, false); // the project file still names the old picture
             }
         });
         return o.notice();
@@ -107,7 +107,7 @@ public final class DocumentLoader {
     public void saveProject(Path file) {
         Document doc = session.document();
         save(doc, file, session.binding().paintedWeights(), doc.partsOn() ? session.parts().map() : null);
-        session.saved(file);
+        session.saved(file, true);
     }
 
     /**

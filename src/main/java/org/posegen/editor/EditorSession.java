@@ -472,15 +472,10 @@ public final class EditorSession implements AutoCloseable {
         }
     }
 
-    /** The document differs from its project file (e.g. its picture was located elsewhere): saving is due. */
-    void unsaved() {
-        history.markUnreachable();
-    }
-
-    /** The project file is now {@code file} and the document as saved there (after a save). */
-    void saved(Path file) {
+    /** The project file is now {@code file}, the document as saved there (after a save) or, if not {@code clean}, changed. */
+    void saved(Path file, boolean clean) {
         projectFile = file.toAbsolutePath();
-        history.markSaved();
+        history.markSaved(clean);
         fire(Change.DOCUMENT);
     }
 

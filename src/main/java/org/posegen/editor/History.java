@@ -40,9 +40,13 @@ final class History extends UndoManager {
         }
     }
 
-    /** Forgets the saved state: no state of the history is the saved one any more. */
-    void markUnreachable() {
-        savePoint = UNREACHABLE;
+    /** Remembers the present state as the saved one, or (not {@code clean}) that no state of the history is. */
+    void markSaved(boolean clean) {
+        if (clean) {
+            markSaved();
+        } else {
+            savePoint = UNREACHABLE;
+        }
     }
 
     /** True in the saved state. */
