@@ -93,16 +93,7 @@ final class ExportCommand implements Callable<Integer> {
         if (p != null) {
             RenderCommand.applyPose(c, p, pose);
         }
-        List<ResolvedClip> resolved = new ArrayList<>();
-        java.util.Set<String> names = new java.util.HashSet<>();
-        for (int i = 0; i < read.size(); i++) {
-            ResolvedClip rc = ClipIO.resolve(clipFiles.get(i), read.get(i), c.rig(), false);
-            if (!names.add(rc.clip().name())) {
-                throw new org.posegen.io.InputException(clipFiles.get(i), "a clip named '" + rc.clip().name()
-                        + "' is already exported; animations need different names");
-            }
-            resolved.add(rc);
-        }
+        List<ResolvedClip> resolved = ClipIO.resolveAll(clipFiles, read, c.rig());
         if (c.settings().blend() == BlendMode.RIGID) {
             System.err.println("posegen: note: engines blend bones linearly; the export keeps the weights, not --blend rigid");
         }

@@ -254,6 +254,27 @@ public final class ClipIO {
         }
     }
 
+    /**
+     * Puts the clips of one export on a rig: each as {@link #resolve} does; their names must differ
+     * (each becomes an animation). A null file is the editor's own clip (errors then name no file).
+     *
+     * @throws InputException naming the file of a clip that does not fit or repeats a name
+     */
+    public static List<ResolvedClip> resolveAll(List<Path> files, List<Clip> clips, SkeletonData rig) {
+        List<ResolvedClip> r = new java.util.ArrayList<>();
+        java.util.Set<String> names = new java.util.HashSet<>();
+        for (int i = 0; i < clips.size(); i++) {
+            Path f = files.get(i);
+            ResolvedClip rc = f == null ? ResolvedClip.of(clips.get(i), rig, false) : resolve(f, clips.get(i), rig, false);
+            if (!names.add(rc.clip().name())) {
+                String problem = "a clip named '" + rc.clip().name() + "' is already exported; animations need different names";
+                throw f == null ? new IllegalArgumentException("the clip being edited: " + problem) : new InputException(f, problem);
+            }
+            r.add(rc);
+        }
+        return r;
+    }
+
     /** Resolves a clip argument: an existing file, or a NAME looked up as NAME.json in {@link Home#clipFolders()}. */
     public static Path locate(String nameOrPath) {
         return locate(nameOrPath, Home.clipFolders());

@@ -68,6 +68,9 @@ final class ActionTable {
                         of("file.exportAnimation", "Export Animation…", "ctrl shift E", Icons.Kind.EXPORT_ANIMATION,
                                 "Export the clip (or the frames from one pose to another) as PNG frames, a GIF or a sprite sheet",
                                 c.export()::exportAnimation),
+                        of("file.exportEngines", "Export for Engines…", "ctrl alt E", null,
+                                "Export the rig, mesh, weights, picture and clips as glTF, Spine or DragonBones",
+                                c.export()::exportForEngines),
                         SEPARATOR,
                         of("file.quit", "Quit", "ctrl Q", null, null, f::quit))),
                 new MenuSpec("Edit", KeyEvent.VK_D, List.of(

@@ -29,10 +29,17 @@ final class ExportCommands {
     static final String REST_POSE = "Rest pose";
 
     private final Commands c;
+    private final EngineExportCommand engines;
     private OffscreenRenderer offscreen;
 
     ExportCommands(Commands c) {
         this.c = c;
+        this.engines = new EngineExportCommand(c);
+    }
+
+    /** File ▸ Export for Engines (see {@link EngineExportCommand}). */
+    void exportForEngines() {
+        engines.run();
     }
 
     OffscreenRenderer offscreen() {

@@ -7,7 +7,10 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.function.BiConsumer;
+import java.util.function.BooleanSupplier;
 import java.util.function.Consumer;
+import java.util.function.IntConsumer;
 
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
@@ -21,8 +24,9 @@ import org.posegen.editor.AnimationExport;
 import org.posegen.render.OffscreenRenderer;
 
 /**
- * The modal progress dialog of an animation export: runs the job on a worker thread, shows
- * "Frame k of N" and a progress bar, and stops the job between frames when Cancel is pressed.
+ * The modal progress dialog of an export: runs the job on a worker thread, shows its progress
+ * ("Frame k of N" and a bar, or a bar that only shows that work goes on), and stops the job at its
+ * next step (between frames, between files) when Cancel is pressed.
  * Components are named ({@code export.progress}, {@code export.progressBar}, {@code export.cancel})
  * for the GUI tests. Build and {@link #run} it on the event thread.
  */
@@ -33,14 +37,25 @@ final class ExportProgressDialog {
     private final AtomicBoolean cancelled = new AtomicBoolean();
     private final int frames;
 
+    /** Work run behind the dialog: tells its progress (steps done) and polls the cancel flag. */
+    interface Task<R> {
+        R run(IntConsumer progress, BooleanSupplier cancelled) throws Exception;
+    }
+
     ExportProgressDialog(Window owner, int frames) {
-        this.frames = frames;
-        dialog = new JDialog(owner, "Exporting animation", java.awt.Dialog.ModalityType.APPLICATION_MODAL);
+        this(owner, "Exporting animation", "Frame 0 of " + frames, frames);
+    }
+
+    /** @param steps the number of progress steps, or 0 for a bar that only shows that work goes on */
+    ExportProgressDialog(Window owner, String title, String text, int steps) {
+        this.frames = steps;
+        dialog = new JDialog(owner, title, java.awt.Dialog.ModalityType.APPLICATION_MODAL);
         dialog.setName("export.progress");
-        bar = new JProgressBar(0, frames);
-        bar.setStringPainted(true);
+        bar = new JProgressBar(0, Math.max(1, steps));
+        bar.setIndeterminate(steps == 0);
+        bar.setStringPainted(steps > 0);
         bar.setName("export.progressBar");
-        label = new JLabel("Frame 0 of " + frames);
+        label = new JLabel(text);
         JButton cancel = new JButton("Cancel");
         cancel.setName("export.cancel");
         cancel.addActionListener(e -> {
@@ -69,10 +84,25 @@ final class ExportProgressDialog {
      * @param failed told the error when the export failed
      */
     void run(AnimationExport job, OffscreenRenderer renderer, Path folder, Consumer<String> status, Consumer<Throwable> failed) {
-        SwingWorker<Integer, Integer> worker = new SwingWorker<>() {
+        run((progress, cancel) -> job.run(renderer, progress, cancel), k -> label.setText("Frame " + k + " of " + frames),
+                (n, cancel) -> status.accept(cancel ? "Export cancelled after " + n + " of " + frames + " frames"
+                        : "Wrote " + n + " frames to " + folder), failed);
+    }
+
+    /**
+     * Runs a task behind the dialog; returns when it is done (the dialog is modal). A task that
+     * stops for the cancel by throwing {@link java.util.concurrent.CancellationException} ends as
+     * cancelled with a null result.
+     *
+     * @param shown  told each step as it is done, on the event thread, while not cancelled
+     * @param done   told the result and whether Cancel was pressed
+     * @param failed told the error when the task failed
+     */
+    <R> void run(Task<R> task, IntConsumer shown, BiConsumer<R, Boolean> done, Consumer<Throwable> failed) {
+        SwingWorker<R, Integer> worker = new SwingWorker<>() {
             @Override
-            protected Integer doInBackground() {
-                return job.run(renderer, k -> publish(k), cancelled::get);
+            protected R doInBackground() throws Exception {
+                return task.run(k -> publish(k), cancelled::get);
             }
 
             @Override
@@ -80,7 +110,7 @@ final class ExportProgressDialog {
                 int k = chunks.get(chunks.size() - 1);
                 bar.setValue(k);
                 if (!cancelled.get()) {
-                    label.setText("Frame " + k + " of " + frames);
+                    shown.accept(k);
                 }
             }
 
@@ -88,11 +118,13 @@ final class ExportProgressDialog {
             protected void done() {
                 dialog.dispose();
                 try {
-                    int n = get();
-                    status.accept(cancelled.get() ? "Export cancelled after " + n + " of " + frames + " frames"
-                            : "Wrote " + n + " frames to " + folder);
+                    done.accept(get(), cancelled.get());
                 } catch (ExecutionException e) {
-                    failed.accept(e.getCause());
+                    if (e.getCause() instanceof java.util.concurrent.CancellationException) {
+                        done.accept(null, true);
+                    } else {
+                        failed.accept(e.getCause());
+                    }
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                 }

@@ -41,6 +41,13 @@ public interface Prompts extends Reporter {
      */
     AnimationRequest exportAnimation(AnimationRequest defaults, java.util.List<String> poseChoices, String clipSummary);
 
+    /**
+     * The settings of an export for engines, or null if the user cancelled.
+     *
+     * @param clipChoices the clips offered, by label (see {@code EngineExport.clipChoices})
+     */
+    EngineRequest exportForEngines(EngineRequest defaults, java.util.List<String> clipChoices);
+
     /** Asks what to do with unsaved changes before {@code action} ("quitting", "opening another project"). */
     SaveChoice unsavedChanges(String documentName, String action);
 
@@ -83,6 +90,16 @@ public interface Prompts extends Reporter {
     record PngRequest(Path file, ExportOptions options, FrameView.Bounds bounds) {
         public PngRequest(Path file, ExportOptions options) {
             this(file, options, FrameView.Bounds.PICTURE);
+        }
+    }
+
+    /**
+     * An export for engines: the format, the clips chosen (labels out of the choices offered; none:
+     * the current pose only), the main output file, and the bone influences kept per vertex.
+     */
+    record EngineRequest(org.posegen.export.ExportFormat format, java.util.List<String> clips, Path out, int maxInfluences) {
+        public EngineRequest {
+            clips = java.util.List.copyOf(clips);
         }
     }
 

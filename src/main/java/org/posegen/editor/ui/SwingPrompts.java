@@ -159,6 +159,11 @@ public final class SwingPrompts implements Prompts {
     }
 
     @Override
+    public EngineRequest exportForEngines(EngineRequest defaults, List<String> clipChoices) {
+        return new EngineExportDialog(parent, defaults, clipChoices).ask();
+    }
+
+    @Override
     public SaveChoice unsavedChanges(String documentName, String action) {
         Object[] options = {"Save", "Don't Save", "Cancel"};
         int r = JOptionPane.showOptionDialog(parent, "Save the changes to " + documentName + " before " + action + "?",
@@ -244,7 +249,7 @@ public final class SwingPrompts implements Prompts {
         return s.length() < 90 ? s : "<html><body style='width: 420px'>" + escape(s).replace("\n", "<br>") + "</body></html>";
     }
 
-    private static String escape(String s) {
+    static String escape(String s) {
         return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;");
     }
 

@@ -74,6 +74,16 @@ final class ScriptedPrompts implements Prompts {
         return (AnimationRequest) next("export animation " + poseChoices);
     }
 
+    /** The clips the last export for engines offered. */
+    List<String> engineClips = List.of();
+
+    @Override
+    public EngineRequest exportForEngines(EngineRequest defaults, List<String> clipChoices) {
+        offered.add(defaults.out());
+        engineClips = List.copyOf(clipChoices);
+        return (EngineRequest) next("export for engines " + clipChoices);
+    }
+
     @Override
     public SaveChoice unsavedChanges(String documentName, String action) {
         return (SaveChoice) next("unsaved changes before " + action);
