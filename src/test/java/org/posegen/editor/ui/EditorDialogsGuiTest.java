@@ -141,18 +141,7 @@ class EditorDialogsGuiTest {
     }
 
     private JDialog waitForDialog(String title) {
-        JDialog[] found = new JDialog[1];
-        gui.waitFor("a dialog '" + title + "' shows", () -> {
-            for (Window w : Window.getWindows()) {
-                if (w instanceof JDialog d && d.isShowing() && title.equals(d.getTitle())) {
-                    found[0] = d;
-                    return true;
-                }
-            }
-            return false;
-        }, 10_000);
-        GuiDriver.sleep(300); // let it paint
-        return found[0];
+        return gui.waitForDialog(title);
     }
 
     private void waitClosed(JDialog d) {

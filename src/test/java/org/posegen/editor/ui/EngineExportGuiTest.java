@@ -72,18 +72,7 @@ class EngineExportGuiTest {
     }
 
     private JDialog waitForDialog(String title) {
-        JDialog[] found = new JDialog[1];
-        gui.waitFor("a dialog '" + title + "' shows", () -> {
-            for (Window w : Window.getWindows()) {
-                if (w instanceof JDialog d && d.isShowing() && title.equals(d.getTitle())) {
-                    found[0] = d;
-                    return true;
-                }
-            }
-            return false;
-        }, 10_000);
-        GuiDriver.sleep(300);
-        return found[0];
+        return gui.waitForDialog(title);
     }
 
     @Test

@@ -154,6 +154,22 @@ final class GuiDriver implements AutoCloseable {
         on(() -> { });
     }
 
+    /** Waits until a dialog with this title shows (any window's), lets it paint, and returns it. */
+    javax.swing.JDialog waitForDialog(String title) {
+        javax.swing.JDialog[] found = new javax.swing.JDialog[1];
+        waitFor("a dialog '" + title + "' shows", () -> {
+            for (java.awt.Window w : java.awt.Window.getWindows()) {
+                if (w instanceof javax.swing.JDialog d && d.isShowing() && title.equals(d.getTitle())) {
+                    found[0] = d;
+                    return true;
+                }
+            }
+            return false;
+        }, 10_000);
+        sleep(300); // let it paint
+        return found[0];
+    }
+
     /** Screen position of a picture point in the view. */
     Point screenOf(double x, double y) {
         return get(() -> {
