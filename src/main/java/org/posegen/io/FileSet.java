@@ -1,7 +1,6 @@
 package org.posegen.io;
 
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -26,7 +25,7 @@ import java.util.function.BooleanSupplier;
  * </pre>
  */
 public final class FileSet implements AutoCloseable {
-    /** The first line of a commit record. */
+    /** The "format" of a commit record (JSON: the format and the moves as [temporary, target] pairs). */
     static final String HEADER = "posegen-file-set 1";
 
     private final BooleanSupplier cancelled;
@@ -74,18 +73,23 @@ public final class FileSet implements AutoCloseable {
         }
         Path last = targets.get(targets.size() - 1);
         Path record = TempFiles.reserve(last.getParent(), "set");
-        StringBuilder b = new StringBuilder(HEADER).append('\n');
+        com.fasterxml.jackson.databind.node.ObjectNode json = Json.mapper().createObjectNode();
+        json.put("format", HEADER);
+        com.fasterxml.jackson.databind.node.ArrayNode list = json.putArray("moves");
         for (Map.Entry<Path, Path> m : moves.entrySet()) {
-            b.append(m.getKey()).append('\t').append(m.getValue()).append('\n');
+            list.addArray().add(m.getKey().toString()).add(m.getValue().toString());
         }
-        AtomicFiles.write(record, b.toString().getBytes(StandardCharsets.UTF_8)); // the set is committed once this exists
-        committed = true;
+        Path tmp = TempFiles.reserve(last.getParent(), "tmp");
         try {
+            Files.write(tmp, Json.bytes(json), java.nio.file.StandardOpenOption.CREATE_NEW);
+            AtomicFiles.moveIntoPlace(tmp, record); // the set is committed once the record exists
+            committed = true;
             finish(record);
         } catch (IOException e) {
-            throw new InputException(last, "cannot move the files into place (" + IoReasons.of(e) + "); the next"
-                    + " export into this folder finishes it", e);
+            throw new InputException(last, (committed ? "cannot move the files into place (" + IoReasons.of(e)
+                    + "); the next export into this folder finishes it" : "cannot write (" + IoReasons.of(e) + ")"), e);
         } finally {
+            TempFiles.delete(tmp);
             moves.keySet().forEach(TempFiles::release);
             TempFiles.release(record);
         }
@@ -113,21 +117,25 @@ public final class FileSet implements AutoCloseable {
 
     /**
      * Finishes a committed set: moves every temporary file that is still there over its target, then
-     * removes the record. Safe to repeat after an interruption at any point.
+     * removes the record. Only Posegen's own temporary files are moved, each onto a file in its own
+     * folder (a planted record can do no more). Safe to repeat after an interruption at any point.
      */
     static void finish(Path record) throws IOException {
-        List<String> lines = Files.readAllLines(record, StandardCharsets.UTF_8);
-        if (lines.isEmpty() || !lines.get(0).equals(HEADER)) {
-            Files.deleteIfExists(record); // not a record this code wrote: nothing to finish
+        com.fasterxml.jackson.databind.JsonNode root;
+        try {
+            root = Json.mapper().readTree(Files.readAllBytes(record));
+        } catch (com.fasterxml.jackson.core.JacksonException e) {
+            root = null;
+        }
+        if (root == null || !HEADER.equals(root.path("format").asText()) || !root.path("moves").isArray()) {
+            Files.deleteIfExists(record); // not a record this code wrote, or cut short before the rename: nothing to finish
             return;
         }
-        for (String line : lines.subList(1, lines.size())) {
-            int tab = line.indexOf('\t');
-            if (tab < 0) {
-                continue;
-            }
-            Path tmp = Path.of(line.substring(0, tab)), target = Path.of(line.substring(tab + 1));
-            if (Files.exists(tmp, java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
+        for (com.fasterxml.jackson.databind.JsonNode m : root.get("moves")) {
+            Path tmp = Path.of(m.path(0).asText()), target = Path.of(m.path(1).asText());
+            boolean ours = TempFiles.isTemporaryName(tmp.getFileName()) && tmp.getParent() != null
+                    && tmp.getParent().equals(target.getParent()) && !tmp.equals(target);
+            if (ours && Files.isRegularFile(tmp, java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
                 AtomicFiles.moveIntoPlace(tmp, target);
             }
         }

@@ -46,6 +46,12 @@ public final class TempFiles {
         return p;
     }
 
+    /** True if {@code name} is one of Posegen's temporary file names ({@code .posegen-PPPPPPPP-NNNN.tmp}). */
+    static boolean isTemporaryName(Path name) {
+        Matcher m = name == null ? null : NAME.matcher(name.toString());
+        return m != null && m.matches() && m.group(3).equals("tmp");
+    }
+
     /** Forgets a temporary path that was moved into place or deleted. */
     static void release(Path p) {
         LIVE.remove(p);

@@ -130,7 +130,8 @@ class FileSetTest {
         Path tb = AtomicFiles.writeTemporary(b, b, out -> out.write(text("new x.bin")));
         Path tc = AtomicFiles.writeTemporary(c, c, out -> out.write(text("new x.gltf")));
         Path record = TempFiles.reserve(dir, "set");
-        Files.writeString(record, FileSet.HEADER + "\n" + ta + "\t" + a + "\n" + tb + "\t" + b + "\n" + tc + "\t" + c + "\n");
+        Files.writeString(record, "{\"format\": \"" + FileSet.HEADER + "\", \"moves\": [[\"" + ta + "\", \"" + a + "\"], [\""
+                + tb + "\", \"" + b + "\"], [\"" + tc + "\", \"" + c + "\"]]}");
         AtomicFiles.moveIntoPlace(ta, a);
         for (Path p : List.of(ta, tb, tc, record)) {
             TempFiles.release(p); // the process that made them is gone
@@ -138,6 +139,38 @@ class FileSetTest {
         assertEquals("old x.bin", Files.readString(b));
         assertEquals(3, TempFiles.sweep(dir), "the record and the two temporary files left are handled");
         assertAll("new");
+    }
+
+    @Test
+    void aPlantedRecordMovesNothingButPosegensOwnTemporaryFilesInTheirFolder() throws IOException {
+        Path elsewhere = Files.createDirectories(dir.resolve("elsewhere"));
+        Path victim = Files.writeString(elsewhere.resolve("secret.txt"), "keep me");
+        Path notOurs = Files.writeString(dir.resolve("plain.txt"), "not a temporary file");
+        Path record = dir.resolve(".posegen-7fffffff-0001.set"); // a process that does not run
+        Files.writeString(record, "{\"format\": \"" + FileSet.HEADER + "\", \"moves\": [[\"" + victim + "\", \"" + a
+                + "\"], [\"" + notOurs + "\", \"" + b + "\"]]}");
+        TempFiles.sweep(dir);
+        assertEquals("keep me", Files.readString(victim), "a file of another folder is not moved");
+        assertEquals("not a temporary file", Files.readString(notOurs));
+        assertEquals("old x.png", Files.readString(a));
+        assertEquals("old x.bin", Files.readString(b));
+        assertEquals(List.of(), temporaries(), "the record is removed");
+    }
+
+    @Test
+    void namesWithLineBreaksAndTabsSurviveTheRecord() throws IOException {
+        Path odd = Files.createDirectories(dir.resolve("line\nbreak\tfolder"));
+        Path x = odd.resolve("x\n.gltf"), y = odd.resolve("x\t.bin");
+        try (FileSet set = FileSet.begin(null)) {
+            set.write(y, text("bin"));
+            set.write(x, text("gltf"));
+            set.commit();
+        }
+        assertEquals("gltf", Files.readString(x));
+        assertEquals("bin", Files.readString(y));
+        try (Stream<Path> s = Files.list(odd)) {
+            assertEquals(2, s.count(), "nothing else left");
+        }
     }
 
     @Test

@@ -182,7 +182,8 @@ public final class EditorApp {
      */
     static void reportStartupFile(EditorWindow w, Path file, InputException e) {
         Commands c = w.commands();
-        String name = file.getFileName() == null ? file.toString() : file.getFileName().toString();
+        String name = file.getFileName() == null || file.getFileName().toString().isBlank() ? "file"
+                : file.getFileName().toString();
         new EditorAction("Open " + name, null, null, null, c.prompts(), () -> {
             if (isProject(file) && DocumentLoader.unreadablePicture(e) != null) {
                 c.file().openProjectIO(file);

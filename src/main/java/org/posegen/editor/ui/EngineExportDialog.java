@@ -49,9 +49,12 @@ final class EngineExportDialog {
     private final JTextField out;
     private final JSpinner influences;
     private final JLabel files = new JLabel();
+    /** The folder relative names are taken in. */
+    private final Path base;
 
     EngineExportDialog(Component parent, Prompts.EngineRequest d, List<String> clipChoices) {
         this.parent = parent;
+        this.base = d.out() == null || d.out().toAbsolutePath().getParent() == null ? null : d.out().toAbsolutePath().getParent();
         format.setName("engines.format");
         format.setSelectedItem(d.format());
         format.setRenderer(new javax.swing.DefaultListCellRenderer() {
@@ -120,16 +123,16 @@ final class EngineExportDialog {
             if (req != null) {
                 return req;
             }
-            JOptionPane.showMessageDialog(parent, "Give the file to write, such as hero" + selected().mainFile(Path.of("x"))
-                    .getFileName().toString().substring(1) + ".", "Export for engines", JOptionPane.WARNING_MESSAGE);
+            JOptionPane.showMessageDialog(parent, "Give the file to write (not a folder), such as hero"
+                    + selected().mainFile(Path.of("x")).getFileName().toString().substring(1) + ".", "Export for engines",
+                    JOptionPane.WARNING_MESSAGE);
         }
     }
 
-    /** What the dialog holds now, or null when the file name is missing. */
+    /** What the dialog holds now, or null when it names no file (empty, or an existing folder). */
     Prompts.EngineRequest request() {
-        String text = out.getText().strip();
-        Path p = text.isEmpty() ? null : Path.of(text);
-        if (p == null || p.getFileName() == null) {
+        Path p = typed();
+        if (p == null || p.getFileName() == null || java.nio.file.Files.isDirectory(p)) {
             return null;
         }
         List<String> chosen = clips.stream().filter(JCheckBox::isSelected).map(JCheckBox::getText).toList();
@@ -156,9 +159,22 @@ final class EngineExportDialog {
         }
     }
 
-    private void updateFiles() {
+    /**
+     * The file typed, a relative name taken in the folder the dialog was opened with (not in the
+     * editor's working folder); null when empty or not a path.
+     */
+    private Path typed() {
         String t = out.getText().strip();
-        Path p = t.isEmpty() ? null : Path.of(t);
+        try {
+            Path p = t.isEmpty() ? null : Path.of(t);
+            return p == null || p.isAbsolute() || base == null ? p : base.resolve(p);
+        } catch (java.nio.file.InvalidPathException e) {
+            return null;
+        }
+    }
+
+    private void updateFiles() {
+        Path p = typed();
         if (p == null || p.getFileName() == null) {
             files.setText(" ");
             return;
@@ -180,8 +196,12 @@ final class EngineExportDialog {
                 break;
             }
         }
-        Path p = Path.of(stem.isEmpty() ? file : stem);
-        return p.getFileName() == null ? file : f.mainFile(p).toString();
+        try {
+            Path p = Path.of(stem.isEmpty() ? file : stem);
+            return p.getFileName() == null ? file : f.mainFile(p).toString();
+        } catch (java.nio.file.InvalidPathException e) {
+            return file; // said when OK is pressed
+        }
     }
 
     static String describe(ExportFormat f) {

@@ -254,6 +254,8 @@ class EditorDialogsGuiTest {
         double before = GuiDriver.get(() -> gui.model().pose().rotation(head));
         gui.key(KeyEvent.VK_LEFT);
         gui.key(KeyEvent.VK_UP);
+        // On a busy machine the two key events can still be queued: wait for them before checking.
+        gui.poll(() -> Math.toDegrees(gui.model().pose().rotation(head) - before) > 1.5, 3_000);
         assertEquals(head, GuiDriver.get(() -> gui.model().selectedBone()), "Up turns the bone, it does not select the one above");
         assertEquals(2, Math.toDegrees(GuiDriver.get(() -> gui.model().pose().rotation(head)) - before), 1e-6,
                 "Left and Up each turn the selected bone by 1 degree");
