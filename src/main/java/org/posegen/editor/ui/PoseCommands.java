@@ -75,6 +75,11 @@ final class PoseCommands {
     /** Loads a stored pose, animating the skeleton into it. */
     void loadPose(PoseLibrary.Entry e) {
         Pose p = PoseIO.read(e.file());
+        Pose fitting = p.restrictedTo(model().rig());
+        if (fitting.anglesDegrees().isEmpty() && fitting.targets().isEmpty() && !p.unknownBones(model().rig()).isEmpty()) {
+            throw new InputException(e.file(), "names no bone of this skeleton (only " + Pose.listed(p.unknownBones(model().rig()))
+                    + "); nothing to apply");
+        }
         LocalPose from = currentOrRest();
         java.util.List<String> missing = model().posing().loadPose(p); // the notice names bones the rig lacks
         c.followMode();
