@@ -25,6 +25,7 @@ public final class Display {
     private FitCheck check = FitCheck.NONE;
     private float[] positions = new float[0];
     private boolean previewing;
+    private boolean previewAdoptable;
     private double[] preview = new double[0];
 
     /** Fits the arrays to a rig and its joints (allocates only when the counts change). */
@@ -128,13 +129,29 @@ public final class Display {
         }
     }
 
-    /** Starts or continues showing {@code rotations} instead of the document's pose. */
+    /** Starts or continues showing {@code rotations} instead of the document's pose (a tween: edits start from the document's). */
     void preview(double[] rotations) {
+        preview(rotations, false);
+    }
+
+    /**
+     * Starts or continues showing {@code rotations} instead of the document's pose.
+     *
+     * @param adoptable whether edits start from the pose shown (the timeline's playhead) rather than
+     *                  the document's (a tween on its way to the document's pose)
+     */
+    void preview(double[] rotations, boolean adoptable) {
         if (preview.length != rotations.length) {
             preview = new double[rotations.length];
         }
         System.arraycopy(rotations, 0, preview, 0, rotations.length);
         previewing = true;
+        previewAdoptable = adoptable;
+    }
+
+    /** Whether a preview is shown that edits start from (see {@link #preview(double[], boolean)}). */
+    boolean isPreviewAdoptable() {
+        return previewing && previewAdoptable;
     }
 
     /** Stops the preview; returns whether one was shown. */

@@ -118,10 +118,11 @@ public final class Gestures {
         session.redraw();
     }
 
-    /** The local rotation of a bone as shown: the drag's while one poses it, a preview's (the playhead's), else the document's. */
+    /** The local rotation of a bone as shown: the drag's while one poses it, a preview's (the playhead's, a tween's), else the document's. */
     public double shownRotation(int bone) {
         PoseDrag d = poseDrag();
-        return d != null ? d.rotations()[bone] : session.posing().shownPose().rotation(bone);
+        return d != null ? d.rotations()[bone] : session.isPreviewing() ? session.display().previewRotations()[bone]
+                : session.pose().rotation(bone);
     }
 
     /** How far the current rotation drag has turned its bone, radians. */

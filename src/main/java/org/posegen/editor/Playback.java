@@ -117,7 +117,8 @@ public final class Playback {
             if (session.mode() != Mode.POSE) {
                 session.setMode(Mode.POSE);
             }
-            session.previewRotations(rotations);
+            session.display().preview(rotations, true); // edits start from the pose shown here
+            session.redraw();
         });
     }
 

@@ -81,11 +81,11 @@ public final class PoseOperations {
     }
 
     /**
-     * The pose shown now: a preview's (the playhead's pose on the timeline) while one is shown,
-     * else the document's. What a new key, a mirror or a drag starts from.
+     * The pose edits start from: the playhead's pose on the timeline while it is shown, else the
+     * document's (also during a tween into it). What a new key, a mirror or a drag starts from.
      */
     public LocalPose shownPose() {
-        return session.isPreviewing() ? LocalPose.of(session.display().previewRotations()) : doc().pose();
+        return session.display().isPreviewAdoptable() ? LocalPose.of(session.display().previewRotations()) : doc().pose();
     }
 
     /** Puts the skeleton into {@code p} (local rotations for this rig) as one edit named {@code label}. */

@@ -189,6 +189,19 @@ class PlaybackTest extends PoseDocumentTestBase {
     }
 
     @Test
+    void aTweenIntoTheDocumentsPoseIsShownButEditsStartFromTheDocumentsPose() {
+        twoKeys();
+        double[] mid = model.pose().toArray();
+        mid[bone("head")] += 0.7;
+        model.previewRotations(mid); // a stored pose's tween, on its way to the document's pose
+        assertTrue(model.isPreviewing());
+        assertEquals(model.pose(), model.posing().shownPose(), "a tween is not adopted");
+        assertEquals(mid[bone("head")], model.gestures().shownRotation(bone("head")), 0, "but it is what is shown");
+        playback.seek(0);
+        assertFalse(model.pose().equals(model.posing().shownPose()), "the playhead's pose is adopted");
+    }
+
+    @Test
     void theOnionSkinShowsTheKeysBeforeAndAfterThePlayhead() {
         twoKeys();
         clips.addKey(2);
