@@ -143,7 +143,8 @@ public final class EditorApp {
         if (notice != null) {
             w.showStatus(notice);
         }
-        return new Started(w, null);
+        // started on a picture: one without transparency gets the offer to remove its background once the window shows
+        return new Started(w, model.mode() == Mode.FIT ? () -> w.commands().file().offerBackgroundRemoval("Open picture") : null);
     }
 
     private static EditorSession defaultSession() {

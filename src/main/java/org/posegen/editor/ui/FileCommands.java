@@ -47,15 +47,27 @@ final class FileCommands {
         c.setTool(c.moveTool);
         c.status("Imported " + f.getFileName() + " (" + model().picture().getWidth() + "x" + model().picture().getHeight()
                 + "): " + FIT_HINT);
-        if (BackgroundRemoval.needed(model().picture())) {
-            if (c.prompts().confirm("Import picture", f.getFileName() + " has no transparent background, so the skeleton "
-                    + "cannot tell the character from it and is placed over the whole picture.\nRemove a flat background "
-                    + "(make the colour around the character transparent)?")) {
-                removeBackground();
-            }
-        } else if (!fit.fitted()) {
+        if (!offerBackgroundRemoval("Import picture") && !fit.fitted()) {
             c.prompts().inform("Import picture", fit.notice() + ".");
         }
+    }
+
+    /**
+     * For a picture without transparency: says so and offers to remove its flat background.
+     *
+     * @return whether the picture had no transparency (the offer was made)
+     */
+    boolean offerBackgroundRemoval(String title) {
+        if (!BackgroundRemoval.needed(model().picture())) {
+            return false;
+        }
+        Path p = model().document().picturePath();
+        if (c.prompts().confirm(title, (p == null ? "The picture" : p.getFileName()) + " has no transparent background, so "
+                + "the skeleton cannot tell the character from it and is placed over the whole picture.\nRemove a flat "
+                + "background (make the colour around the character transparent)?")) {
+            removeBackground();
+        }
+        return true;
     }
 
     /** Previews the picture with its flat background removed and, when accepted, puts it in (one undo step). */
