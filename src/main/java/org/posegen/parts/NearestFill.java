@@ -26,19 +26,24 @@ final class NearestFill {
         if (!any) {
             return;
         }
+        int[] xs = new int[n], ys = new int[n]; // each pixel's x and y, so a distance needs no division
+        for (int i = 0; i < n; i++) {
+            xs[i] = i % w;
+            ys[i] = i / w;
+        }
         for (int y = 0; y < h; y++) {
             for (int x = 0; x < w; x++) {
                 int i = y * w + x;
                 if (x > 0) {
-                    relax(site, i, i - 1, x, y, w);
+                    relax(site, i, i - 1, x, y, xs, ys);
                 }
                 if (y > 0) {
-                    relax(site, i, i - w, x, y, w);
+                    relax(site, i, i - w, x, y, xs, ys);
                     if (x > 0) {
-                        relax(site, i, i - w - 1, x, y, w);
+                        relax(site, i, i - w - 1, x, y, xs, ys);
                     }
                     if (x < w - 1) {
-                        relax(site, i, i - w + 1, x, y, w);
+                        relax(site, i, i - w + 1, x, y, xs, ys);
                     }
                 }
             }
@@ -47,15 +52,15 @@ final class NearestFill {
             for (int x = w - 1; x >= 0; x--) {
                 int i = y * w + x;
                 if (x < w - 1) {
-                    relax(site, i, i + 1, x, y, w);
+                    relax(site, i, i + 1, x, y, xs, ys);
                 }
                 if (y < h - 1) {
-                    relax(site, i, i + w, x, y, w);
+                    relax(site, i, i + w, x, y, xs, ys);
                     if (x < w - 1) {
-                        relax(site, i, i + w + 1, x, y, w);
+                        relax(site, i, i + w + 1, x, y, xs, ys);
                     }
                     if (x > 0) {
-                        relax(site, i, i + w - 1, x, y, w);
+                        relax(site, i, i + w - 1, x, y, xs, ys);
                     }
                 }
             }
@@ -67,18 +72,18 @@ final class NearestFill {
         }
     }
 
-    private static void relax(int[] site, int i, int j, int x, int y, int w) {
+    private static void relax(int[] site, int i, int j, int x, int y, int[] xs, int[] ys) {
         int s = site[j];
         if (s < 0 || s == site[i]) {
             return;
         }
-        if (site[i] < 0 || d2(site[i], x, y, w) > d2(s, x, y, w)) {
+        if (site[i] < 0 || d2(site[i], x, y, xs, ys) > d2(s, x, y, xs, ys)) {
             site[i] = s;
         }
     }
 
-    private static long d2(int s, int x, int y, int w) {
-        long dx = s % w - x, dy = s / w - y;
+    private static long d2(int s, int x, int y, int[] xs, int[] ys) {
+        long dx = xs[s] - x, dy = ys[s] - y;
         return dx * dx + dy * dy;
     }
 }

@@ -213,18 +213,27 @@ public final class PartLayers {
     private static void nearer(short[] label, int w, int h, short p, int[] box, PartGroups groups, int maxAlpha, int[] argb,
                                int[] toClear, int reachMax, BitSet out) {
         int m = reachMax / Chamfer.UNIT + 2;
-        int x0 = Math.max(0, box[0] - m), y0 = Math.max(0, box[1] - m);
-        int x1 = Math.min(w - 1, box[2] + m), y1 = Math.min(h - 1, box[3] + m);
-        int bw = x1 - x0 + 1, bh = y1 - y0 + 1;
+        int mx0 = Math.max(0, box[0] - m), my0 = Math.max(0, box[1] - m);
+        int mx1 = Math.min(w - 1, box[2] + m), my1 = Math.min(h - 1, box[3] + m);
+        // the distance transform runs over the box of the part and the coverable pixels within reach
+        // (exact there: a box holding every site and query point holds the straight paths between them)
+        int x0 = box[0], y0 = box[1], x1 = box[2], y1 = box[3];
         boolean any = false;
-        for (int y = y0; y <= y1 && !any; y++) {
-            for (int x = x0; x <= x1 && !any; x++) {
-                any = coverable(y * w + x, p, label, groups, maxAlpha, argb);
+        for (int y = my0; y <= my1; y++) {
+            for (int x = mx0; x <= mx1; x++) {
+                if (coverable(y * w + x, p, label, groups, maxAlpha, argb)) {
+                    any = true;
+                    x0 = Math.min(x0, x);
+                    x1 = Math.max(x1, x);
+                    y0 = Math.min(y0, y);
+                    y1 = Math.max(y1, y);
+                }
             }
         }
         if (!any) {
             return;
         }
+        int bw = x1 - x0 + 1, bh = y1 - y0 + 1;
         boolean[] site = new boolean[bw * bh];
         for (int y = y0; y <= y1; y++) {
             for (int x = x0; x <= x1; x++) {

@@ -139,7 +139,8 @@ public final class PartMapper {
             for (int px = cx - r; px <= cx + r; px++) {
                 boolean clear = px < 0 || py < 0 || px >= w || py >= h || (argb[py * w + px] >>> 24) < threshold;
                 if (clear) {
-                    best = Math.min(best, Math.hypot(px + 0.5 - x, py + 0.5 - y));
+                    double dx = px + 0.5 - x, dy = py + 0.5 - y;
+                    best = Math.min(best, Math.sqrt(dx * dx + dy * dy));
                 }
             }
         }
@@ -206,7 +207,8 @@ public final class PartMapper {
         }
         double[] j = groups.joint(child);
         double x = (i % g.stride - 1 + 0.5) * g.factor, y = (i / g.stride - 1 + 0.5) * g.factor;
-        return Math.hypot(x - j[0], y - j[1]) < 2 * radius[child];
+        double dx = x - j[0], dy = y - j[1], r = 2 * radius[child];
+        return dx * dx + dy * dy < r * r;
     }
 
     /** Dark enough to be ink: every channel below 96 of 255. */
@@ -303,12 +305,12 @@ public final class PartMapper {
             Arrays.fill(label, (short) 0);
             return;
         }
-        int[] step = {1, -1, s, -s};
         while (head < tail) {
             int u = queue[head++];
-            for (int d : step) {
-                int v = u + d;
-                int cx = v % s - 1, cy = v / s - 1;
+            int ux = u % s - 1, uy = u / s - 1;
+            for (int k = 0; k < 4; k++) {
+                int cx = ux + (k == 0 ? 1 : k == 1 ? -1 : 0), cy = uy + (k == 2 ? 1 : k == 3 ? -1 : 0);
+                int v = g.index(cx, cy);
                 if (cx < 0 || cy < 0 || cx >= g.width || cy >= g.height || label[v] != PartMap.NONE) {
                     continue;
                 }
@@ -374,6 +376,28 @@ public final class PartMapper {
          * one (or along the rim of the picture) cheaply.
          */
         float[] edges() {
+            // the largest channel difference to any cell of the 5 x 5 window is, per channel, the larger
+            // of (window max - own) and (own - window min): window maxima (separable, 2 cells each way)
+            // of each channel, of 255 minus it (for the minimum) and of a transparent-or-outside flag
+            int r = 2, ew = width + 2 * r, eh = height + 2 * r, n = ew * eh;
+            int[][] m = new int[7][n]; // 0..2: channel, 3..5: 255 - channel, 6: transparent or outside
+            for (int y = 0; y < eh; y++) {
+                for (int x = 0; x < ew; x++) {
+                    int cx = x - r, cy = y - r, e = y * ew + x;
+                    boolean in = cx >= 0 && cy >= 0 && cx < width && cy < height && opaque[index(cx, cy)];
+                    int c = in ? colour[index(cx, cy)] : 0;
+                    for (int ch = 0; ch < 3; ch++) {
+                        int v = (c >> (16 - 8 * ch)) & 0xFF;
+                        m[ch][e] = in ? v : 0;
+                        m[3 + ch][e] = in ? 255 - v : 0;
+                    }
+                    m[6][e] = in ? 0 : 1;
+                }
+            }
+            int[] tmp = new int[n];
+            for (int[] a : m) {
+                windowMax(a, tmp, ew, eh, r);
+            }
             float[] e = new float[opaque.length];
             for (int cy = 0; cy < height; cy++) {
                 for (int cx = 0; cx < width; cx++) {
@@ -381,22 +405,45 @@ public final class PartMapper {
                     if (!opaque[i]) {
                         continue;
                     }
-                    float m = 0;
-                    for (int dy = -2; dy <= 2 && m < 1; dy++) {
-                        int yy = cy + dy;
-                        for (int dx = -2; dx <= 2; dx++) {
-                            int xx = cx + dx;
-                            if (xx < 0 || yy < 0 || xx >= width || yy >= height || !opaque[index(xx, yy)]) {
-                                m = 1;
-                                break;
-                            }
-                            m = Math.max(m, colourStep(colour[i], colour[index(xx, yy)]));
-                        }
+                    int w = (cy + r) * ew + cx + r;
+                    if (m[6][w] > 0) {
+                        e[i] = 1;
+                        continue;
                     }
-                    e[i] = m;
+                    int c = colour[i], d = 0;
+                    for (int ch = 0; ch < 3; ch++) {
+                        int v = (c >> (16 - 8 * ch)) & 0xFF;
+                        d = Math.max(d, Math.max(m[ch][w] - v, v - (255 - m[3 + ch][w])));
+                    }
+                    float f = d / 255f;
+                    e[i] = f <= EDGE_THRESHOLD ? 0 : (f - EDGE_THRESHOLD) / (1 - EDGE_THRESHOLD);
                 }
             }
             return e;
+        }
+
+        /** Replaces {@code a} (ew x eh, row by row) by its maximum over the (2r + 1)-square window clipped to the array. */
+        private static void windowMax(int[] a, int[] tmp, int ew, int eh, int r) {
+            for (int y = 0; y < eh; y++) { // along the rows into tmp
+                int o = y * ew;
+                for (int x = 0; x < ew; x++) {
+                    int v = 0;
+                    for (int j = Math.max(0, x - r), to = Math.min(ew - 1, x + r); j <= to; j++) {
+                        v = Math.max(v, a[o + j]);
+                    }
+                    tmp[o + x] = v;
+                }
+            }
+            for (int y = 0; y < eh; y++) { // down the columns back into a, a row at a time
+                int o = y * ew, from = Math.max(0, y - r), to = Math.min(eh - 1, y + r);
+                System.arraycopy(tmp, from * ew, a, o, ew);
+                for (int yy = from + 1; yy <= to; yy++) {
+                    int q = yy * ew;
+                    for (int x = 0; x < ew; x++) {
+                        a[o + x] = Math.max(a[o + x], tmp[q + x]);
+                    }
+                }
+            }
         }
     }
 }
