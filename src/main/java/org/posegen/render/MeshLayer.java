@@ -27,6 +27,7 @@ public final class MeshLayer {
     private PictureTexture texture;
     private int drawOrder;
     private float opacity = 1f;
+    private final float[] tint = new float[4]; // r g b amount, 0..1
     private boolean visible = true;
     private boolean disposed;
 
@@ -128,6 +129,28 @@ public final class MeshLayer {
         }
         this.opacity = alpha;
         return this;
+    }
+
+    /**
+     * Tints the layer's picture: {@code amount} (0..1) of each pixel's colour replaced by {@code rgb}
+     * (0xRRGGBB), its alpha kept; 0 (the default) draws the picture as it is. E.g. onion skins of
+     * earlier and later frames in two colours.
+     */
+    public MeshLayer tint(int rgb, float amount) {
+        requireLive();
+        if (!(amount >= 0f && amount <= 1f)) {
+            throw new IllegalArgumentException("tint amount must be in 0..1, got " + amount);
+        }
+        tint[0] = ((rgb >> 16) & 0xFF) / 255f;
+        tint[1] = ((rgb >> 8) & 0xFF) / 255f;
+        tint[2] = (rgb & 0xFF) / 255f;
+        tint[3] = amount;
+        return this;
+    }
+
+    /** The tint as r g b amount (0..1), for the scene's draw; the live array. */
+    float[] tintRgba() {
+        return tint;
     }
 
     /** Whether the layer's picture is drawn at all (default true). */

@@ -48,6 +48,7 @@ public final class SceneRenderer {
     private ShaderProgram colorProgram;
     private int pictureProjectionLocation;
     private int pictureOpacityLocation;
+    private int pictureTintLocation;
     private int colorProjectionLocation;
     private MeshLayer main;
     private MeshLayer[] layers = new MeshLayer[4];
@@ -88,6 +89,7 @@ public final class SceneRenderer {
             colorProgram = ShaderProgram.build(gl3, "color");
             pictureProjectionLocation = pictureProgram.uniform(gl3, "uProjection");
             pictureOpacityLocation = pictureProgram.uniform(gl3, "uOpacity");
+            pictureTintLocation = pictureProgram.uniform(gl3, "uTint");
             colorProjectionLocation = colorProgram.uniform(gl3, "uProjection");
             pictureProgram.use(gl3);
             gl3.glUniform1i(pictureProgram.uniform(gl3, "uPicture"), 0); // texture unit 0
@@ -304,6 +306,8 @@ public final class SceneRenderer {
                 programInUse = true;
             }
             gl3.glUniform1f(pictureOpacityLocation, opacity);
+            float[] t = layer.tintRgba();
+            gl3.glUniform4f(pictureTintLocation, t[0], t[1], t[2], t[3]);
             layer.texture().bind(gl3);
             layer.buffers().drawTriangles(gl3);
         }

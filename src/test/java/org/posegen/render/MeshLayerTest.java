@@ -101,6 +101,15 @@ class MeshLayerTest {
         assertColor(0xFF00FF00, px[10 * 40 + 5], 0, "the character covers its onion skin");
         assertColor(0x4000FF00, px[10 * 40 + 35], 2, "the onion skin alone at a quarter opacity");
         assertEquals(1, scene.pictureUploadCount(), "the shared texture is not uploaded again");
+        onion.tint(0xFF0000, 1f);
+        scene.draw(gl, 0, 0, 40, 20, new RenderStyle());
+        px = read(40, 20);
+        assertColor(0x40FF0000, px[10 * 40 + 35], 2, "tinted all red, at a quarter opacity");
+        assertColor(0xFF00FF00, px[10 * 40 + 5], 0, "the character is not tinted");
+        onion.tint(0xFF0000, 0.5f);
+        scene.draw(gl, 0, 0, 40, 20, new RenderStyle());
+        assertColor(0x40808000, read(40, 20)[10 * 40 + 35], 3, "half tinted: half red, half green");
+        assertThrows(IllegalArgumentException.class, () -> onion.tint(0xFF0000, 2f));
 
         assertThrows(IllegalArgumentException.class, () -> scene.removeLayer(gl, scene.mainLayer()));
         assertThrows(IllegalArgumentException.class, () -> onion.opacity(1.5f));

@@ -9,13 +9,16 @@ import org.posegen.render.SceneRenderer;
 
 /**
  * The onion skin in the GL view: two {@link MeshLayer}s behind the character, sharing its texture,
- * drawn faint ({@link #OPACITY}) with the positions of the {@link OnionSkin} (the keys before and
+ * drawn faint ({@link #OPACITY}) and tinted (the key before red, the key after blue) with the positions of the {@link OnionSkin} (the keys before and
  * after the playhead). Positions are uploaded only when they changed. Called from the view's
  * {@code GLEventListener}, with its context current; does not allocate per frame.
  */
 final class OnionLayers {
     /** How strongly a skin is drawn. */
-    static final float OPACITY = 0.28f;
+    static final float OPACITY = 0.35f;
+    /** The skins' colours, before and after the playhead (red and blue, as animation tools show them), and how much. */
+    static final int[] TINTS = {0xFF5A4A, 0x4AA8FF};
+    static final float TINT_AMOUNT = 0.55f;
 
     private OnionSkin skin;
     private boolean shown;
@@ -41,7 +44,7 @@ final class OnionLayers {
     /** Creates the layers in a new context (after the renderer's init). */
     void init(GL gl, SceneRenderer r) {
         for (int i = 0; i < layers.length; i++) {
-            layers[i] = r.addLayer(gl).drawOrder(-1 - i).opacity(OPACITY).visible(false);
+            layers[i] = r.addLayer(gl).drawOrder(-1 - i).opacity(OPACITY).tint(TINTS[i], TINT_AMOUNT).visible(false);
             layers[i].shareTextureOf(r.mainLayer());
         }
         uploaded = -1;
