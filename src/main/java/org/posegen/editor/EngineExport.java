@@ -17,6 +17,7 @@ import org.posegen.io.ClipIO;
 import org.posegen.io.InputException;
 import org.posegen.io.OutputTarget;
 import org.posegen.io.PoseIO;
+import org.posegen.parts.PartedCharacter;
 import org.posegen.scene.RiggedCharacter;
 
 /**
@@ -24,8 +25,8 @@ import org.posegen.scene.RiggedCharacter;
  * folders, listed not read, and the clip being edited when it has keys), and one export prepared
  * from the session and run by the command line's own code ({@link ExportFormat#write}, one set of
  * files written as a whole). Clips are read and checked, and the outputs checked, when the export
- * is prepared, on the editor's thread; {@link #run} works on a detached copy of the bound character,
- * on any thread.
+ * is prepared, on the editor's thread; {@link #run} works on a detached copy of the bound character
+ * (cut into its parts when the document's body parts are on), on any thread.
  */
 public final class EngineExport {
     /** The label of the clip being edited among the choices. */
@@ -77,7 +78,9 @@ public final class EngineExport {
         if (posed) {
             session.pose().applyTo(c.skeleton());
         }
-        this.job = new ExportJob(c, posed ? "current" : null, resolved, maxInfluences);
+        // with the body parts on, each part (as the map in use cuts it, hand edits too) is its own slot
+        PartedCharacter parts = session.parts().on() ? PartedCharacter.of(c, session.parts().map()) : null;
+        this.job = new ExportJob(c, posed ? "current" : null, resolved, maxInfluences, parts);
     }
 
     /**

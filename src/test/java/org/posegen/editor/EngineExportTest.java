@@ -92,6 +92,33 @@ class EngineExportTest extends PoseDocumentTestBase {
     }
 
     @Test
+    void withBodyPartsOnEachPartOfTheMapInUseIsItsOwnSlot() throws Exception {
+        model.parts().setOn(true);
+        model.setMode(org.posegen.editor.document.Mode.FIT);
+        int head = model.parts().map().groups().partOf(model.rig().indexOf("head"));
+        model.parts().beginBrush(head);
+        model.parts().brushDab(200, 150, 8); // a hand edit: the torso under it goes to the head
+        model.parts().endBrush();
+        model.setMode(org.posegen.editor.document.Mode.POSE);
+        model.bindNow();
+        Path out = dir.resolve("parts.json");
+        new EngineExport(model, ExportFormat.SPINE, Map.of(), 4, out).run(() -> false);
+        var json = org.posegen.io.Json.read(out);
+        List<String> slots = new ArrayList<>();
+        json.get("slots").forEach(n -> slots.add(n.get("name").asText()));
+        assertEquals(model.parts().map().partCount(), slots.size(), "one slot per part: " + slots);
+        assertTrue(slots.contains("torso"), slots.toString());
+
+        // the same as the export command's code with the parts of the same (edited) map
+        RiggedCharacter c = RiggedCharacter.bind(model.picture(), model.rig(), model.settings());
+        model.pose().applyTo(c.skeleton());
+        Path ref = Files.createDirectories(dir.resolve("command")).resolve("parts.json");
+        ExportFormat.SPINE.write(new ExportJob(c, "current", List.of(), 4,
+                org.posegen.parts.PartedCharacter.of(c, model.parts().map())), ref);
+        assertArrayEquals(Files.readAllBytes(ref), Files.readAllBytes(out));
+    }
+
+    @Test
     void aCancelKeepsTheOldFiles() throws Exception {
         Path out = dir.resolve("hero.gltf");
         EngineExport first = new EngineExport(model, ExportFormat.GLTF, Map.of(), 4, out);
