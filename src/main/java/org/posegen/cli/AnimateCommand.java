@@ -114,20 +114,6 @@ final class AnimateCommand implements Callable<Integer> {
         Path fromFile = from == null ? null : PoseIO.locate(from, Home.poseFolders());
         Path toFile = to == null ? null : PoseIO.locate(to, Home.poseFolders());
         Path[] inputs = OutputTarget.inputs(character.imagePath(), character.rigPath(), clipFile, fromFile, toFile);
-        switch (kind) { // the one output check, before any work
-            case PNG_WITHOUT_SHEET -> {
-                OutputTarget.notAnInput(out, inputs);
-                throw new ParameterException(spec.commandLine(), "--out " + out + " is a .png file: add --sheet for a "
-                        + "sprite sheet, or give a folder for single frames");
-            }
-            case FOLDER -> OutputTarget.folder(out, inputs);
-            case GIF -> OutputTarget.file(out, ".gif", inputs);
-            case SHEET -> {
-                OutputTarget.file(out, ".png", inputs);
-                OutputTarget.file(SpriteSheet.atlasPath(out), ".json", inputs);
-            }
-            default -> throw new IllegalStateException();
-        }
         if (clipFile != null) {
             c = ClipIO.read(clipFile);
         } else {
@@ -139,6 +125,20 @@ final class AnimateCommand implements Callable<Integer> {
         String name = prefix != null ? prefix : c != null ? fileSafe(c.name()) : "frame";
         if (name.isBlank() || name.contains("/") || name.contains("\\")) {
             throw new ParameterException(spec.commandLine(), "--prefix must be a plain file name part, got '" + name + "'");
+        }
+        switch (kind) { // the one output check, before any work
+            case PNG_WITHOUT_SHEET -> {
+                OutputTarget.notAnInput(out, inputs);
+                throw new ParameterException(spec.commandLine(), "--out " + out + " is a .png file: add --sheet for a "
+                        + "sprite sheet, or give a folder for single frames");
+            }
+            case FOLDER -> OutputTarget.frames(out, name, "png", inputs);
+            case GIF -> OutputTarget.file(out, ".gif", inputs);
+            case SHEET -> {
+                OutputTarget.file(out, ".png", inputs);
+                OutputTarget.file(SpriteSheet.atlasPath(out), ".json", inputs);
+            }
+            default -> throw new IllegalStateException();
         }
         RiggedCharacter ch = character.load();
         FrameSource source;

@@ -58,11 +58,13 @@ public final class AnimationExport {
     private final RiggedCharacter character;
     private final FrameSource source;
     private final Settings settings;
+    private final Path[] inputs;
 
-    private AnimationExport(RiggedCharacter character, FrameSource source, Settings settings) {
+    private AnimationExport(RiggedCharacter character, FrameSource source, Settings settings, EditorSession model) {
         this.character = character;
         this.source = source;
         this.settings = settings;
+        this.inputs = new Path[]{model.document().picturePath(), model.projectFile()}; // never written over
     }
 
     /**
@@ -76,7 +78,7 @@ public final class AnimationExport {
             throw new IllegalStateException("the clip has no keys yet: add keys on the timeline (K) to export it");
         }
         RiggedCharacter ch = model.binding().detached();
-        return new AnimationExport(ch, FrameSource.of(ResolvedClip.of(c, ch.rig(), true)), s);
+        return new AnimationExport(ch, FrameSource.of(ResolvedClip.of(c, ch.rig(), true)), s, model);
     }
 
     /** An even in-between of {@code frames} frames at {@code fps} from one pose (local rotations) to another. */
@@ -88,7 +90,7 @@ public final class AnimationExport {
         start.applyTo(ch.skeleton());
         Skeleton probe = new Skeleton(ch.rig());
         target.applyTo(probe);
-        return new AnimationExport(ch, FrameSource.tween(ch.skeleton(), probe.angles(), frames, fps), s);
+        return new AnimationExport(ch, FrameSource.tween(ch.skeleton(), probe.angles(), frames, fps), s, model);
     }
 
     public int frames() {
@@ -169,9 +171,10 @@ public final class AnimationExport {
         };
         try {
             switch (settings.format()) {
-                case FRAMES -> FrameWriters.pngFolder(r, OutputTarget.folder(settings.out()), settings.prefix(), p);
-                case GIF -> FrameWriters.gif(r, OutputTarget.file(settings.out(), ".gif"), p);
-                case SHEET -> FrameWriters.spriteSheet(r, OutputTarget.file(settings.out(), ".png"), settings.prefix(), 0, p);
+                case FRAMES -> FrameWriters.pngFolder(r, OutputTarget.frames(settings.out(), settings.prefix(), "png", inputs),
+                        settings.prefix(), p);
+                case GIF -> FrameWriters.gif(r, OutputTarget.file(settings.out(), ".gif", inputs), p);
+                case SHEET -> FrameWriters.spriteSheet(r, OutputTarget.file(settings.out(), ".png", inputs), settings.prefix(), 0, p);
                 default -> throw new IllegalStateException();
             }
         } catch (CancellationException e) {

@@ -82,6 +82,47 @@ public final class OutputTarget {
         return dir;
     }
 
+    /**
+     * Checks a folder for a frame sequence {@code PREFIX_NNNN.EXT} as {@link #folder} does, and also
+     * refuses when an input lies in that folder under a name the run would write or replace (any
+     * {@code PREFIX_<digits>.EXT}, the frames a new run removes; links and hard links included).
+     */
+    public static Path frames(Path dir, String prefix, String extension, Path... inputs) {
+        Path abs = dir.toAbsolutePath().normalize();
+        java.util.regex.Pattern frame = java.util.regex.Pattern.compile(
+                java.util.regex.Pattern.quote(prefix) + "_\\d+\\." + java.util.regex.Pattern.quote(extension));
+        for (Path in : inputs) {
+            if (in == null) {
+                continue;
+            }
+            Path inAbs = in.toAbsolutePath().normalize();
+            if (inAbs.getParent() != null && inAbs.getParent().equals(abs) && frame.matcher(inAbs.getFileName().toString()).matches()) {
+                throw frameClash(dir, in, prefix, extension);
+            }
+        }
+        if (Files.isDirectory(abs)) {
+            try (java.nio.file.DirectoryStream<Path> ds = Files.newDirectoryStream(abs)) {
+                for (Path p : ds) {
+                    if (frame.matcher(p.getFileName().toString()).matches()) {
+                        for (Path in : inputs) {
+                            if (in != null && Files.exists(in) && Files.isSameFile(p, in)) {
+                                throw frameClash(dir, in, prefix, extension);
+                            }
+                        }
+                    }
+                }
+            } catch (IOException e) {
+                throw new InputException(dir, "cannot read the folder (" + IoReasons.of(e) + ")", e);
+            }
+        }
+        return folder(dir, inputs);
+    }
+
+    private static InputException frameClash(Path dir, Path in, String prefix, String extension) {
+        return new InputException(in, "is also an input and lies in the output folder " + dir + " under a name of the frames"
+                + " this run writes or replaces (" + prefix + "_*." + extension + "); give another folder or --prefix");
+    }
+
     /** Refuses an output that is, or resolves to the same file as, one of the inputs. */
     public static void notAnInput(Path out, Path... inputs) {
         Path outAbs = out.toAbsolutePath().normalize();

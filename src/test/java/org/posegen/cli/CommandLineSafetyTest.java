@@ -34,6 +34,13 @@ class CommandLineSafetyTest {
         assertTrue(line.contains(needle), "says '" + needle + "': " + line);
     }
 
+    /** A usage error: exit 2, the reason (usage help may follow), no stack trace. */
+    private void assertUsageError(String needle) {
+        assertEquals(2, cli.exit, cli.err);
+        assertFalse(cli.err.contains("\tat ") || cli.err.contains("Exception"), cli.err);
+        assertTrue(cli.err.contains(needle), "says '" + needle + "': " + cli.err);
+    }
+
     @Test
     void inputsAreNeverOverwritten() throws Exception {
         byte[] picture = Files.readAllBytes(cli.picture), rig = Files.readAllBytes(cli.rig);
@@ -171,5 +178,44 @@ class CommandLineSafetyTest {
             assertEquals(List.of("frame_0001.png", "frame_0002.png", "frame_0003.png"),
                     s.map(p -> p.getFileName().toString()).sorted().toList());
         }
+    }
+
+    /** A frames folder may hold an input under a frame's name: the run would replace or delete it. */
+    @Test
+    void framesNeverReplaceOrRemoveAnInputInTheirFolder() throws Exception {
+        Path frames = Files.createDirectories(dir.resolve("frames"));
+        Path inFolder = Files.copy(cli.picture, frames.resolve("frame_0002.png"));
+        Path stale = Files.copy(cli.picture, frames.resolve("walk_0030.png"));
+        byte[] picture = Files.readAllBytes(cli.picture);
+        cli.run("animate", "--image", inFolder.toString(), "--rig", cli.rig.toString(), "--to", "wave", "--frames", "3",
+                "--out", frames.toString());
+        assertOneLine(1, "is also an input");
+        cli.run("animate", "--image", stale.toString(), "--rig", cli.rig.toString(), "--clip", "walk", "--out", frames.toString());
+        assertOneLine(1, "is also an input");
+        Path link = frames.resolve("frame_0001.png");
+        Files.createLink(link, cli.picture); // a hard link to the input under a frame's name
+        cli.run("animate", "--image", cli.picture.toString(), "--rig", cli.rig.toString(), "--to", "wave", "--frames", "3",
+                "--out", frames.toString());
+        assertOneLine(1, "is also an input");
+        assertArrayEquals(picture, Files.readAllBytes(inFolder));
+        assertArrayEquals(picture, Files.readAllBytes(stale));
+        assertArrayEquals(picture, Files.readAllBytes(cli.picture));
+    }
+
+    /** A prefix refused as a usage error leaves the disk as it was (no output folder made). */
+    @Test
+    void aRefusedPrefixCreatesNoFolder() {
+        Path frames = dir.resolve("never");
+        cli.run("animate", "--image", cli.picture.toString(), "--rig", cli.rig.toString(), "--to", "wave", "--frames", "3",
+                "--prefix", "../escaped", "--out", frames.toString());
+        assertUsageError("--prefix must be a plain file name part");
+        assertFalse(Files.exists(frames), "no folder made for a refused run");
+    }
+
+    /** An empty --out names no file: refused instead of writing hidden files into the working folder. */
+    @Test
+    void anEmptyExportNameIsRefused() {
+        cli.run("export", "--format", "glb", "--image", cli.picture.toString(), "--rig", cli.rig.toString(), "--out", "");
+        assertUsageError("--out must name a file");
     }
 }

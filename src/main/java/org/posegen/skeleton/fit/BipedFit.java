@@ -39,6 +39,11 @@ public final class BipedFit {
             failure = failure == null ? e : failure;
         }
         if (a == null && b == null) {
+            if (!org.posegen.picture.FlatBackground.hasTransparency(picture)) {
+                throw new FitException("the picture has no transparent background, so the character cannot be told from it"
+                        + " (fitting reads the outline from the alpha channel): make the background transparent first,"
+                        + " e.g. with the editor's File ▸ Remove Background…");
+            }
             throw failure;
         }
         double[] cells = new double[2 * Biped.JOINT_COUNT];

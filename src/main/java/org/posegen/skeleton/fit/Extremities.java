@@ -35,9 +35,16 @@ final class Extremities {
                 start = i;
             }
         }
+        if (!m.in[start]) {
+            throw new FitException("no recognisable biped: the silhouette is too thin for a body with limbs"
+                    + " (nothing of it is left at the fitting's working resolution)");
+        }
         g.clear();
         g.seed(new int[]{start});
         int e1 = g.farthest();
+        if (e1 < 0) {
+            throw new FitException("no recognisable biped: the silhouette has no extent to fit limbs to");
+        }
         g.clear();
         g.seed(new int[]{e1});
         boolean[] tree = new boolean[n];

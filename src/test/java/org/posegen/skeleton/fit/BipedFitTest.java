@@ -110,6 +110,34 @@ class BipedFitTest {
         }
     }
 
+    /** A line or a thin bar (a 1 x 10000 picture) has nothing to fit limbs to: refused, never an index error. */
+    @Test
+    void aHairThinPictureIsNoBiped() {
+        for (int[] size : new int[][]{{1, 10000}, {10000, 1}, {3, 10000}}) {
+            BufferedImage p = blank(size[0] + 4, size[1] + 4); // a transparent margin: else it has no background at all
+            Graphics2D g = p.createGraphics();
+            g.setColor(Color.RED);
+            g.fillRect(2, 2, size[0], size[1]);
+            g.dispose();
+            FitException e = assertThrows(FitException.class, () -> BipedFit.fit(p), size[0] + "x" + size[1]);
+            assertTrue(e.getMessage().startsWith("no recognisable biped"), e.getMessage());
+        }
+    }
+
+    /** A character on an opaque white background (a JPEG) is refused for what it is, not as "no biped". */
+    @Test
+    void aPictureWithoutTransparencyIsSaidToHaveNone() {
+        BufferedImage figure = FitCases.synthetic().get(0).draw();
+        BufferedImage flat = new BufferedImage(figure.getWidth(), figure.getHeight(), BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = flat.createGraphics();
+        g.setColor(Color.WHITE);
+        g.fillRect(0, 0, flat.getWidth(), flat.getHeight());
+        g.drawImage(figure, 0, 0, null);
+        g.dispose();
+        FitException e = assertThrows(FitException.class, () -> BipedFit.fit(flat));
+        assertTrue(e.getMessage().contains("no transparent background"), e.getMessage());
+    }
+
     @Test
     void severalCharactersFail() {
         SyntheticFigure f = FitCases.synthetic().get(0);
