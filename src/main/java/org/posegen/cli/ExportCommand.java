@@ -63,7 +63,7 @@ final class ExportCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         if (out.getFileName() == null || out.getFileName().toString().isBlank()) {
-            throw new ParameterException(spec.commandLine(), "--out must name a file, got '" + out + "'");
+            throw new ParameterException(spec.commandLine(), "--out must name a file, got " + out);
         }
         if (maxInfluences < 1 || maxInfluences > InfluenceTable.MAX_SLOTS) {
             throw new ParameterException(spec.commandLine(), "--max-influences must be 1 to " + InfluenceTable.MAX_SLOTS
