@@ -1,7 +1,6 @@
 package org.posegen.editor.tools;
 
 import org.posegen.editor.BodyParts;
-import org.posegen.editor.document.Mode;
 import org.posegen.picking.Camera;
 
 /**
@@ -9,14 +8,11 @@ import org.posegen.picking.Camera;
  * from the others (a round brush, on the rest picture: the tool works in fit mode). One stroke is
  * one undoable edit. Does nothing while the body parts are off.
  */
-public final class PartBrushTool extends Tool {
-    private double radiusPx = 14;
+public final class PartBrushTool extends PartTool {
     private double lastX, lastY;
 
-    /** Brush radius in screen pixels. */
-    @Override
-    public double brushRadiusPx() {
-        return radiusPx;
+    public PartBrushTool() {
+        super(14);
     }
 
     public void setRadiusPx(double r) {
@@ -37,27 +33,9 @@ public final class PartBrushTool extends Tool {
     }
 
     @Override
-    public Mode mode() {
-        return Mode.FIT;
-    }
-
-    @Override
-    public String hint(ToolContext c) {
-        if (!c.model().parts().on()) {
-            return "Part brush: the body parts are off (Skinning ▸ Body Parts turns them on)";
-        }
-        return "Part brush: press inside a part and drag over pixels it should take from another part; brush "
+    protected String howTo() {
+        return "press inside a part and drag over pixels it should take from another part; brush "
                 + Math.round(radiusPx) + " px";
-    }
-
-    @Override
-    public CursorKind hoverCursor(ToolContext c, Pointer p) {
-        return CursorKind.HAND;
-    }
-
-    @Override
-    public CursorKind dragCursor() {
-        return CursorKind.HAND;
     }
 
     @Override

@@ -3,7 +3,6 @@ package org.posegen.editor.tools;
 import java.util.Arrays;
 
 import org.posegen.editor.BodyParts;
-import org.posegen.editor.document.Mode;
 import org.posegen.picking.Camera;
 
 /**
@@ -12,16 +11,13 @@ import org.posegen.picking.Camera;
  * part that holds more of it, within the circle's radius of the stroke (on the rest picture: the tool
  * works in fit mode). One stroke is one undoable edit. Does nothing while the body parts are off.
  */
-public final class PartCutTool extends Tool {
-    private double radiusPx = 24;
+public final class PartCutTool extends PartTool {
     private float[] stroke = new float[64];
     private int points;
     private double lastX, lastY;
 
-    /** How far from the stroke pixels change, screen pixels. */
-    @Override
-    public double brushRadiusPx() {
-        return radiusPx;
+    public PartCutTool() {
+        super(24);
     }
 
     @Override
@@ -35,27 +31,9 @@ public final class PartCutTool extends Tool {
     }
 
     @Override
-    public Mode mode() {
-        return Mode.FIT;
-    }
-
-    @Override
-    public String hint(ToolContext c) {
-        if (!c.model().parts().on()) {
-            return "Cut parts: the body parts are off (Skinning ▸ Body Parts turns them on)";
-        }
-        return "Cut parts: draw a line where two parts should meet; they are separated along it within "
+    protected String howTo() {
+        return "draw a line where two parts should meet; they are separated along it within "
                 + Math.round(radiusPx) + " px";
-    }
-
-    @Override
-    public CursorKind hoverCursor(ToolContext c, Pointer p) {
-        return CursorKind.HAND;
-    }
-
-    @Override
-    public CursorKind dragCursor() {
-        return CursorKind.HAND;
     }
 
     @Override

@@ -1,0 +1,48 @@
+package org.posegen.editor.tools;
+
+import org.posegen.editor.document.Mode;
+
+/**
+ * What the two body-part tools share ({@link PartBrushTool}, {@link PartCutTool}): they work on the
+ * rest picture (fit mode), within a radius in screen pixels shown as a circle, with the hand cursor,
+ * and say so in their hint when the body parts are off (they then do nothing).
+ */
+abstract class PartTool extends Tool {
+    /** The radius, screen pixels. */
+    protected double radiusPx;
+
+    PartTool(double radiusPx) {
+        this.radiusPx = radiusPx;
+    }
+
+    @Override
+    public final double brushRadiusPx() {
+        return radiusPx;
+    }
+
+    @Override
+    public final Mode mode() {
+        return Mode.FIT;
+    }
+
+    @Override
+    public final String hint(ToolContext c) {
+        if (!c.model().parts().on()) {
+            return label() + ": the body parts are off (Skinning ▸ Body Parts turns them on)";
+        }
+        return label() + ": " + howTo();
+    }
+
+    /** The hint's text while the parts are on, after the label. */
+    protected abstract String howTo();
+
+    @Override
+    public final CursorKind hoverCursor(ToolContext c, Pointer p) {
+        return CursorKind.HAND;
+    }
+
+    @Override
+    public final CursorKind dragCursor() {
+        return CursorKind.HAND;
+    }
+}
