@@ -16,12 +16,7 @@ import javax.swing.JMenu;
 import javax.swing.JMenuItem;
 import javax.swing.KeyStroke;
 
-import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeAll;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.TestInstance;
-import org.posegen.editor.document.Mode;
 import org.posegen.skinning.SkinningMethod;
 
 /**
@@ -29,29 +24,7 @@ import org.posegen.skinning.SkinningMethod;
  * key, Help ▸ Quick Start names every key the table has, and typed letters never reach the
  * skinning lists (B shows the bones; it never picks "Binary" and re-binds the picture).
  */
-@TestInstance(TestInstance.Lifecycle.PER_CLASS)
-class ActionTableGuiTest {
-    private GuiDriver gui;
-
-    @BeforeAll
-    void start() {
-        if (GuiDriver.available()) {
-            gui = GuiDriver.open(EditorApp::defaultDocument, Mode.POSE);
-        }
-    }
-
-    @AfterAll
-    void stop() {
-        if (gui != null) {
-            gui.close();
-        }
-    }
-
-    @BeforeEach
-    void display() {
-        GuiDriver.requireDisplay();
-    }
-
+class ActionTableGuiTest extends DefaultWindowGuiTest {
     @Test
     void everyKeyOfTheTableIsInTheQuickStart() {
         ActionRegistry actions = GuiDriver.get(() -> gui.window.actionRegistry());

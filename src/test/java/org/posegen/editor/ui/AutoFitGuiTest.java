@@ -6,7 +6,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.Color;
 import java.awt.Graphics2D;
-import java.awt.Point;
 import java.awt.event.KeyEvent;
 import java.awt.image.BufferedImage;
 import java.nio.file.Files;
@@ -14,18 +13,13 @@ import java.nio.file.Path;
 
 import javax.imageio.ImageIO;
 
-import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.MethodOrderer;
 import org.junit.jupiter.api.Order;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.TestMethodOrder;
 import org.junit.jupiter.api.io.TempDir;
-import org.posegen.editor.document.Mode;
 import org.posegen.io.PictureIO;
-import org.posegen.testutil.GlTestSupport;
 import org.posegen.skeleton.SkeletonData;
 import org.posegen.skeleton.SkeletonEdits;
 import org.posegen.skeleton.fit.Biped;
@@ -37,31 +31,13 @@ import org.posegen.skeleton.fit.FitResult;
  * unsure ones drawn red on screen; Ctrl+F fits again and Ctrl+Z undoes it; a JPEG gets the notice
  * that it has no transparent background and its background removed.
  */
-@TestInstance(TestInstance.Lifecycle.PER_CLASS)
 @TestMethodOrder(MethodOrderer.OrderAnnotation.class)
-class AutoFitGuiTest {
+class AutoFitGuiTest extends DefaultWindowGuiTest {
     @TempDir
     static Path dir;
-    private GuiDriver gui;
-
-    @BeforeAll
-    void start() {
-        if (GuiDriver.available()) {
-            gui = GuiDriver.open(EditorApp::defaultDocument, Mode.POSE);
-        }
-    }
-
-    @AfterAll
-    void stop() {
-        if (gui != null) {
-            gui.close();
-        }
-    }
 
     @BeforeEach
     void scripted() {
-        GlTestSupport.assumeGl();
-        GuiDriver.requireDisplay();
         GuiDriver.on(() -> gui.window.setPrompts(gui.prompts));
         gui.prompts.failures.clear();
         gui.prompts.messages.clear();

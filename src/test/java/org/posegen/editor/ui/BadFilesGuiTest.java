@@ -19,16 +19,12 @@ import java.util.zip.CRC32;
 
 import javax.imageio.ImageIO;
 
-import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.io.TempDir;
 import org.posegen.editor.ExportOptions;
 import org.posegen.editor.document.Mode;
 import org.posegen.io.Home;
-import org.posegen.io.RigIO;
 import org.posegen.skeleton.SkeletonData;
 import org.posegen.testutil.Unwritable;
 
@@ -38,29 +34,12 @@ import org.posegen.testutil.Unwritable;
  * gives one dialog naming the file and the problem, and the open document is exactly as it was
  * (picture, rig, pose, history, project). The files are made by the test.
  */
-@TestInstance(TestInstance.Lifecycle.PER_CLASS)
-class BadFilesGuiTest {
+class BadFilesGuiTest extends DefaultWindowGuiTest {
     @TempDir
     static Path dir;
-    private GuiDriver gui;
-
-    @BeforeAll
-    void start() {
-        if (GuiDriver.available()) {
-            gui = GuiDriver.open(EditorApp::defaultDocument, Mode.POSE);
-        }
-    }
-
-    @AfterAll
-    void stop() {
-        if (gui != null) {
-            gui.close();
-        }
-    }
 
     @BeforeEach
     void scripted() {
-        GuiDriver.requireDisplay();
         GuiDriver.on(() -> gui.window.setPrompts(gui.prompts));
         gui.prompts.failures.clear();
         gui.prompts.answers.clear();

@@ -9,43 +9,15 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.awt.Point;
 import java.awt.image.BufferedImage;
 
-import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeAll;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.TestInstance;
 import org.posegen.editor.document.Mode;
-import org.posegen.testutil.GlTestSupport;
 
 /**
  * Body parts in the real window: Skinning ▸ Body Parts and View ▸ Tint Body Parts from the menu
  * table, the parts drawn as layers (the view's pixels in the parts' tint), a part brush stroke with
  * the real mouse, and undo of each.
  */
-@TestInstance(TestInstance.Lifecycle.PER_CLASS)
-class BodyPartsGuiTest {
-    private GuiDriver gui;
-
-    @BeforeAll
-    void start() {
-        if (GuiDriver.available()) {
-            gui = GuiDriver.open(EditorApp::defaultDocument, Mode.POSE);
-        }
-    }
-
-    @AfterAll
-    void stop() {
-        if (gui != null) {
-            gui.close();
-        }
-    }
-
-    @BeforeEach
-    void need() {
-        GlTestSupport.assumeGl();
-        GuiDriver.requireDisplay();
-    }
-
+class BodyPartsGuiTest extends DefaultWindowGuiTest {
     /** The view's pixel at picture point (x, y), as drawn on the screen. */
     private int shown(double x, double y) {
         gui.idle();

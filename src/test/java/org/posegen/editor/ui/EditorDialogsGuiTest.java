@@ -1,13 +1,11 @@
 package org.posegen.editor.ui;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.Component;
 import java.awt.Point;
-import java.awt.Window;
 import java.awt.event.KeyEvent;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -17,13 +15,11 @@ import javax.swing.JButton;
 import javax.swing.JDialog;
 import javax.swing.SwingUtilities;
 
-import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.MethodOrderer;
 import org.junit.jupiter.api.Order;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.TestMethodOrder;
 import org.junit.jupiter.api.io.TempDir;
 import org.posegen.editor.ExportOptions;
@@ -35,32 +31,19 @@ import org.posegen.io.InputException;
  * dialog, the PNG export file chooser, an error report, the unsaved-changes question, and the
  * export progress dialog with its cancel button. Screenshots of each (see {@link GuiDriver}).
  */
-@TestInstance(TestInstance.Lifecycle.PER_CLASS)
 @TestMethodOrder(MethodOrderer.OrderAnnotation.class)
-class EditorDialogsGuiTest {
+class EditorDialogsGuiTest extends DefaultWindowGuiTest {
     @TempDir
     static Path dir;
-    private GuiDriver gui;
     private SwingPrompts real;
 
     @BeforeAll
     void start() {
-        if (GuiDriver.available()) {
-            gui = GuiDriver.open(EditorApp::defaultDocument, Mode.POSE);
-        }
         real = gui == null ? null : GuiDriver.get(() -> new SwingPrompts(gui.window, dir));
-    }
-
-    @AfterAll
-    void stop() {
-        if (gui != null) {
-            gui.close();
-        }
     }
 
     @BeforeEach
     void scripted() {
-        GuiDriver.requireDisplay();
         GuiDriver.on(() -> gui.window.setPrompts(gui.prompts));
         gui.prompts.failures.clear();
     }

@@ -10,13 +10,10 @@ import java.nio.file.Path;
 
 import javax.imageio.ImageIO;
 
-import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.MethodOrderer;
 import org.junit.jupiter.api.Order;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.TestMethodOrder;
 import org.junit.jupiter.api.io.TempDir;
 import org.posegen.editor.ExportOptions;
@@ -25,7 +22,6 @@ import org.posegen.render.RenderStyle;
 import org.posegen.skinning.BlendMode;
 import org.posegen.skinning.SkinningMethod;
 import org.posegen.skinning.WeightBrush;
-import org.posegen.testutil.GlTestSupport;
 import org.posegen.testutil.TestRigs;
 
 /**
@@ -33,32 +29,14 @@ import org.posegen.testutil.TestRigs;
  * out of use, the weight brush keeping its place, its outline under the mouse and the weight shown
  * there.
  */
-@TestInstance(TestInstance.Lifecycle.PER_CLASS)
 @TestMethodOrder(MethodOrderer.OrderAnnotation.class)
-class EditorPolishGuiTest {
+class EditorPolishGuiTest extends DefaultWindowGuiTest {
     @TempDir
     static Path dir;
-    private GuiDriver gui;
     private final Path home = Path.of(System.getProperty("user.home")).toAbsolutePath();
-
-    @BeforeAll
-    void start() {
-        if (GuiDriver.available()) {
-            gui = GuiDriver.open(EditorApp::defaultDocument, Mode.POSE);
-        }
-    }
-
-    @AfterAll
-    void stop() {
-        if (gui != null) {
-            gui.close();
-        }
-    }
 
     @BeforeEach
     void scripted() {
-        GlTestSupport.assumeGl();
-        GuiDriver.requireDisplay();
         GuiDriver.on(() -> gui.window.setPrompts(gui.prompts));
         gui.prompts.failures.clear();
         gui.prompts.offered.clear();

@@ -4,7 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.awt.Window;
 import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -23,16 +22,12 @@ import de.javagl.jgltf.model.GltfModel;
 import de.javagl.jgltf.model.MeshPrimitiveModel;
 import de.javagl.jgltf.model.NodeModel;
 import de.javagl.jgltf.model.io.GltfModelReader;
-import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.MethodOrderer;
 import org.junit.jupiter.api.Order;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.TestMethodOrder;
 import org.junit.jupiter.api.io.TempDir;
-import org.posegen.editor.document.Mode;
 import org.posegen.export.ExportFormat;
 import org.posegen.io.Json;
 import org.posegen.skeleton.SkeletonData;
@@ -43,30 +38,13 @@ import org.posegen.skeleton.SkeletonData;
  * checked against the editor's rig, mesh and the clips chosen; a second export over the first asks
  * before replacing the set.
  */
-@TestInstance(TestInstance.Lifecycle.PER_CLASS)
 @TestMethodOrder(MethodOrderer.OrderAnnotation.class)
-class EngineExportGuiTest {
+class EngineExportGuiTest extends DefaultWindowGuiTest {
     @TempDir
     static Path dir;
-    private GuiDriver gui;
-
-    @BeforeAll
-    void start() {
-        if (GuiDriver.available()) {
-            gui = GuiDriver.open(EditorApp::defaultDocument, Mode.POSE);
-        }
-    }
-
-    @AfterAll
-    void stop() {
-        if (gui != null) {
-            gui.close();
-        }
-    }
 
     @BeforeEach
     void scripted() {
-        GuiDriver.requireDisplay();
         GuiDriver.on(() -> gui.window.setPrompts(gui.prompts));
         gui.prompts.failures.clear();
     }

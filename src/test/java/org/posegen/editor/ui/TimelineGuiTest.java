@@ -15,54 +15,31 @@ import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
 import javax.imageio.stream.ImageInputStream;
 
-import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.MethodOrderer;
 import org.junit.jupiter.api.Order;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.TestMethodOrder;
 import org.junit.jupiter.api.io.TempDir;
 import org.posegen.animation.ResolvedClip;
 import org.posegen.animation.Timeline;
 import org.posegen.editor.AnimationExport;
 import org.posegen.editor.ExportOptions;
-import org.posegen.editor.document.Mode;
 import org.posegen.frames.FrameView;
 import org.posegen.skeleton.Skeleton;
-import org.posegen.testutil.GlTestSupport;
 
 /**
  * The timeline in a real editor window on the default character: two keys added with K, the
  * playhead dragged (the character follows), Space plays the clip, the clip exported as a GIF (read
  * back: its frame count), undo takes the last key away. Keys and mouse through java.awt.Robot.
  */
-@TestInstance(TestInstance.Lifecycle.PER_CLASS)
 @TestMethodOrder(MethodOrderer.OrderAnnotation.class)
-class TimelineGuiTest {
+class TimelineGuiTest extends DefaultWindowGuiTest {
     @TempDir
     static Path dir;
-    private GuiDriver gui;
-
-    @BeforeAll
-    void start() {
-        if (GuiDriver.available()) {
-            gui = GuiDriver.open(EditorApp::defaultDocument, Mode.POSE);
-        }
-    }
-
-    @AfterAll
-    void stop() {
-        if (gui != null) {
-            gui.close();
-        }
-    }
 
     @BeforeEach
     void scripted() {
-        GlTestSupport.assumeGl();
-        GuiDriver.requireDisplay();
         GuiDriver.on(() -> gui.window.setPrompts(gui.prompts));
         gui.prompts.failures.clear();
     }
