@@ -7,6 +7,7 @@ import java.util.List;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
+import org.posegen.math.Bounds;
 import org.posegen.animation.Ease;
 import org.posegen.animation.ResolvedClip;
 import org.posegen.io.FileSet;
@@ -71,7 +72,7 @@ public final class DragonBonesExporter {
         arm.put("type", "Armature");
         arm.put("frameRate", frameRate);
         float[] rest = mesh.restPositions();
-        double[] box = ExportMesh.box(rest);
+        double[] box = Bounds.of(rest);
         double minX = box[0], minY = box[1], maxX = box[2], maxY = box[3];
         arm.putObject("aabb").put("x", r(minX, 2)).put("y", r(minY, 2)).put("width", r(maxX - minX, 2)).put("height", r(maxY - minY, 2));
 

@@ -84,18 +84,6 @@ public final class ExportMesh {
                 atlas.page());
     }
 
-    /** The box {minX, minY, maxX, maxY} of x y pairs (a new array; the empty box is inverted). */
-    static double[] box(float[] xy) {
-        double[] b = {Double.MAX_VALUE, Double.MAX_VALUE, -Double.MAX_VALUE, -Double.MAX_VALUE};
-        for (int v = 0; v < xy.length / 2; v++) {
-            b[0] = Math.min(b[0], xy[2 * v]);
-            b[1] = Math.min(b[1], xy[2 * v + 1]);
-            b[2] = Math.max(b[2], xy[2 * v]);
-            b[3] = Math.max(b[3], xy[2 * v + 1]);
-        }
-        return b;
-    }
-
     /** Rest positions, x y per vertex in picture pixels; do not modify. */
     public float[] restPositions() {
         return rest;

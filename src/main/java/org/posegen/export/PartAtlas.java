@@ -4,6 +4,7 @@ import java.awt.image.BufferedImage;
 import java.util.Arrays;
 import java.util.Comparator;
 
+import org.posegen.math.Bounds;
 import org.posegen.mesh.CanvasMesh;
 import org.posegen.parts.PartedCharacter;
 
@@ -40,7 +41,7 @@ final class PartAtlas {
             if (m.triangleCount() == 0) {
                 continue;
             }
-            double[] r = ExportMesh.box(m.restPositions());
+            double[] r = Bounds.of(m.restPositions());
             double x0 = r[0], y0 = r[1], x1 = r[2], y1 = r[3];
             int bx0 = Math.max(0, (int) Math.floor(x0) - 1), by0 = Math.max(0, (int) Math.floor(y0) - 1);
             int bx1 = Math.min(w, (int) Math.ceil(x1) + 1), by1 = Math.min(h, (int) Math.ceil(y1) + 1);

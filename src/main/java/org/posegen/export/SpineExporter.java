@@ -9,6 +9,7 @@ import com.fasterxml.jackson.databind.SerializationFeature;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
+import org.posegen.math.Bounds;
 import org.posegen.animation.Ease;
 import org.posegen.animation.ResolvedClip;
 import org.posegen.io.FileSet;
@@ -63,7 +64,7 @@ public final class SpineExporter {
         JsonNodeFactory f = JsonNodeFactory.instance;
         ObjectNode root = f.objectNode();
         float[] rest = mesh.restPositions();
-        double[] box = ExportMesh.box(rest); // Spine's y is up: y_spine = -y_px
+        double[] box = Bounds.of(rest); // Spine's y is up: y_spine = -y_px
         double minX = box[0], minY = -box[3], maxX = box[2], maxY = -box[1];
         ObjectNode sk = root.putObject("skeleton");
         sk.put("spine", VERSION);

@@ -1,5 +1,7 @@
 package org.posegen.parts;
 
+import org.posegen.math.Bounds;
+
 /**
  * The cut tool: a stroke drawn where two parts should meet separates them there. The two parts are
  * the two with the most pixels near the stroke (within {@code radius}, picture pixels, and not
@@ -32,13 +34,8 @@ public final class PartCut {
         if (!(radius > 0) || Double.isInfinite(radius)) {
             throw new IllegalArgumentException("cut radius must be positive, got " + radius);
         }
-        double minX = Double.MAX_VALUE, minY = Double.MAX_VALUE, maxX = -Double.MAX_VALUE, maxY = -Double.MAX_VALUE;
-        for (int k = 0; k < stroke.length; k += 2) {
-            minX = Math.min(minX, stroke[k]);
-            maxX = Math.max(maxX, stroke[k]);
-            minY = Math.min(minY, stroke[k + 1]);
-            maxY = Math.max(maxY, stroke[k + 1]);
-        }
+        double[] box = Bounds.of(stroke);
+        double minX = box[0], minY = box[1], maxX = box[2], maxY = box[3];
         // the band's box and one pixel round it, where the parts grow back in from
         int x0 = Math.max(0, (int) Math.floor(minX - radius) - 1), x1 = Math.min(width - 1, (int) Math.ceil(maxX + radius) + 1);
         int y0 = Math.max(0, (int) Math.floor(minY - radius) - 1), y1 = Math.min(height - 1, (int) Math.ceil(maxY + radius) + 1);

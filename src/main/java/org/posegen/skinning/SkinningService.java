@@ -2,6 +2,7 @@ package org.posegen.skinning;
 
 import java.util.stream.IntStream;
 
+import org.posegen.math.Bounds;
 import org.posegen.math.Geometry;
 import org.posegen.mesh.CanvasMesh;
 import org.posegen.skeleton.SkeletonData;
@@ -32,14 +33,8 @@ public final class SkinningService {
         if (p.length == 0) {
             return 1.0;
         }
-        double x0 = Double.MAX_VALUE, y0 = Double.MAX_VALUE, x1 = -Double.MAX_VALUE, y1 = -Double.MAX_VALUE;
-        for (int i = 0; i < p.length; i += 2) {
-            x0 = Math.min(x0, p[i]);
-            x1 = Math.max(x1, p[i]);
-            y0 = Math.min(y0, p[i + 1]);
-            y1 = Math.max(y1, p[i + 1]);
-        }
-        return Math.max(1.0, DEFAULT_SIGMA_FRACTION * Math.hypot(x1 - x0, y1 - y0));
+        double[] b = Bounds.of(p);
+        return Math.max(1.0, DEFAULT_SIGMA_FRACTION * Math.hypot(b[2] - b[0], b[3] - b[1]));
     }
 
     /**
