@@ -151,7 +151,7 @@ public final class FrameSequence implements AutoCloseable {
         int count = Integer.parseInt(manifest.get(1).trim());
         String ext = manifest.get(2);
         int digits = digits(count);
-        Pattern frame = Pattern.compile(Pattern.quote(prefix) + "_(\\d+)\\." + Pattern.quote(ext));
+        Pattern frame = framePattern(prefix, ext);
         try {
             try (DirectoryStream<Path> ds = Files.newDirectoryStream(folder)) {
                 for (Path p : ds) {
@@ -172,6 +172,11 @@ public final class FrameSequence implements AutoCloseable {
         } catch (IOException e) {
             throw new java.io.UncheckedIOException(e);
         }
+    }
+
+    /** Any frame of this prefix and extension, {@code PREFIX_<digits>.EXT}, the number as group 1: what a run replaces. */
+    static Pattern framePattern(String prefix, String extension) {
+        return Pattern.compile(Pattern.quote(prefix) + "_(\\d+)\\." + Pattern.quote(extension));
     }
 
     private static boolean isNewName(String name, String number, String prefix, int count, int digits, String ext) {

@@ -89,8 +89,7 @@ public final class OutputTarget {
      */
     public static Path frames(Path dir, String prefix, String extension, Path... inputs) {
         Path abs = dir.toAbsolutePath().normalize();
-        java.util.regex.Pattern frame = java.util.regex.Pattern.compile(
-                java.util.regex.Pattern.quote(prefix) + "_\\d+\\." + java.util.regex.Pattern.quote(extension));
+        java.util.regex.Pattern frame = FrameSequence.framePattern(prefix, extension);
         for (Path in : inputs) {
             if (in == null) {
                 continue;

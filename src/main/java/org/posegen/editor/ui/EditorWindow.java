@@ -43,6 +43,7 @@ public final class EditorWindow extends JFrame {
     private final JMenu poseMenu;
     private final TimelinePanel timeline;
     private final MenuBarBuilder menus;
+    private final FileDrop drop;
     private final SpinnerNumberModel stepModel = new SpinnerNumberModel(3.0, 0.1, 90.0, 0.5);
     private Runnable onClosed = () -> { };
 
@@ -98,7 +99,8 @@ public final class EditorWindow extends JFrame {
         getContentPane().add(center, BorderLayout.CENTER);
         getContentPane().add(status, BorderLayout.SOUTH);
         actions.bindExtraKeys(getRootPane());
-        new FileDrop(commands, prompts).install(getRootPane(), view.component());
+        this.drop = new FileDrop(commands, prompts);
+        drop.install(getRootPane(), view.component());
 
         model.addListener(c -> {
             if (c.contains(Change.DOCUMENT) || c.contains(Change.PICTURE)) {
@@ -214,7 +216,7 @@ public final class EditorWindow extends JFrame {
 
     /** Handles a file dropped onto the window (as drag and drop does). */
     void dropped(Path f) {
-        new FileDrop(commands, prompts).dropped(f);
+        drop.dropped(f);
     }
 
     // ------------------------------------------------------------------ state shown

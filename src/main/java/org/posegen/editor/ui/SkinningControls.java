@@ -94,9 +94,7 @@ final class SkinningControls {
 
     private void showInMenu() {
         for (SkinningMethod m : SkinningMethod.values()) {
-            if (actions.all().containsKey("skin." + m.id())) {
-                actions.get("skin." + m.id()).setSelected(m == method.getSelectedItem());
-            }
+            actions.get("skin." + m.id()).setSelected(m == method.getSelectedItem());
         }
         for (BlendMode b : BlendMode.values()) {
             actions.get("skin." + b.id()).setSelected(b == blend.getSelectedItem());
