@@ -1,14 +1,11 @@
 package org.posegen.editor.ui;
 
-import java.awt.EventQueue;
-import java.awt.KeyboardFocusManager;
 import java.awt.event.ActionEvent;
 import java.awt.event.KeyEvent;
 
 import javax.swing.AbstractAction;
 import javax.swing.Icon;
 import javax.swing.KeyStroke;
-import javax.swing.text.JTextComponent;
 
 /**
  * The base of every editor action: {@link #actionPerformed} is final, runs the body and reports any
@@ -61,9 +58,6 @@ public final class EditorAction extends AbstractAction {
 
     @Override
     public final void actionPerformed(ActionEvent e) {
-        if (typingInTextField(e)) {
-            return;
-        }
         try {
             body.run();
         } catch (Throwable t) { // report everything: an action must never fail silently
@@ -74,22 +68,6 @@ public final class EditorAction extends AbstractAction {
     /** Runs the action as if chosen from its menu (for tests and code paths such as drag and drop). */
     public void perform() {
         actionPerformed(new ActionEvent(this, ActionEvent.ACTION_PERFORMED, String.valueOf(getValue(NAME))));
-    }
-
-    /**
-     * True when a plain-letter shortcut was typed into a text field: the letter belongs to the
-     * field, not to the action (Swing would otherwise trigger both).
-     */
-    private boolean typingInTextField(ActionEvent e) {
-        KeyStroke ks = (KeyStroke) getValue(ACCELERATOR_KEY);
-        int shift = KeyEvent.SHIFT_DOWN_MASK | 1; // 1: the old-style shift mask key strokes also carry
-        if (ks == null || (ks.getModifiers() & ~shift) != 0) {
-            return false;
-        }
-        int code = ks.getKeyCode();
-        boolean printable = (code >= KeyEvent.VK_A && code <= KeyEvent.VK_Z) || (code >= KeyEvent.VK_0 && code <= KeyEvent.VK_9);
-        return printable && EventQueue.getCurrentEvent() instanceof KeyEvent
-                && KeyboardFocusManager.getCurrentKeyboardFocusManager().getFocusOwner() instanceof JTextComponent;
     }
 
     /** "Ctrl+Shift+S" for a key stroke. */

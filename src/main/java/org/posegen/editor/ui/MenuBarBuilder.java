@@ -34,7 +34,7 @@ final class MenuBarBuilder {
 
     /** The menu bar of all the table's menus. */
     JMenuBar build(List<ActionTable.MenuSpec> menus) {
-        JMenuBar bar = new JMenuBar();
+        JMenuBar bar = new EditorMenuBar();
         for (ActionTable.MenuSpec m : menus) {
             JMenu menu = new JMenu(m.title());
             menu.setMnemonic(m.mnemonic());
