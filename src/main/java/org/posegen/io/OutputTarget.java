@@ -122,7 +122,10 @@ public final class OutputTarget {
                 + " this run writes or replaces (" + prefix + "_*." + extension + "); give another folder or --prefix");
     }
 
-    /** Refuses an output that is, or resolves to the same file as, one of the inputs. */
+    /**
+     * Refuses an output that is, or resolves to the same file as, one of the inputs; an input that
+     * does not exist is reported as missing rather than as a collision.
+     */
     public static void notAnInput(Path out, Path... inputs) {
         Path outAbs = out.toAbsolutePath().normalize();
         for (Path in : inputs) {
@@ -136,6 +139,9 @@ public final class OutputTarget {
                 } catch (IOException ignored) {
                     // cannot tell: the write itself reports any real problem
                 }
+            }
+            if (same && !Files.exists(in, LinkOption.NOFOLLOW_LINKS)) {
+                throw new InputException(in, "no such file"); // the missing input is the problem
             }
             if (same) {
                 throw new InputException(out, "is also an input (" + in + "); refusing to write over it, "

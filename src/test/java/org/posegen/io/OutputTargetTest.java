@@ -20,6 +20,14 @@ class OutputTargetTest {
     Path dir;
 
     @Test
+    void aMissingInputNamedAsTheOutputIsReportedMissingNotAsACollision() {
+        Path in = dir.resolve("gone.png");
+        InputException e = assertThrows(InputException.class, () -> OutputTarget.file(in, ".png", in));
+        assertTrue(e.getMessage().endsWith("gone.png: no such file"), e.getMessage());
+        assertFalse(Files.exists(in), "nothing was written");
+    }
+
+    @Test
     void anOutputIsNeverAnInput() throws Exception {
         Path in = Files.writeString(dir.resolve("x.png"), "picture");
         InputException e = assertThrows(InputException.class, () -> OutputTarget.file(in, ".png", in));
