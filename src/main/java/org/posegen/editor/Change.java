@@ -10,6 +10,8 @@ public enum Change {
     POSE,
     /** Binding (skinning) started or finished. */
     BINDING,
+    /** Cutting the body parts in the background started or finished (see {@link BodyParts#cutting()}). */
+    PARTS,
     /** The weight map in use changed (a new binding, or painting). */
     WEIGHTS,
     /** The skinning settings (method, sigma) changed. */

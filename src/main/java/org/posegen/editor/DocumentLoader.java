@@ -106,7 +106,7 @@ public final class DocumentLoader {
     /** Saves the document as a project file and remembers it as the session's project. */
     public void saveProject(Path file) {
         Document doc = session.document();
-        save(doc, file, session.binding().paintedWeights(), doc.partsOn() ? session.parts().map() : null);
+        save(doc, file, session.binding().paintedWeights(), doc.partsOn() ? session.parts().mapNow() : null);
         session.saved(file, true);
     }
 

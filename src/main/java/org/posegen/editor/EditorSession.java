@@ -55,7 +55,7 @@ public final class EditorSession implements AutoCloseable {
     private final Gestures gestures = new Gestures(this);
     private final PoseOperations posing = new PoseOperations(this);
     private final DocumentLoader loader = new DocumentLoader(this);
-    private final BodyParts parts = new BodyParts(this);
+    private final BodyParts parts;
     private final Notices notices = new Notices();
 
     /**
@@ -67,6 +67,7 @@ public final class EditorSession implements AutoCloseable {
     public EditorSession(Executor editorThread, DocumentState document, Mode mode) {
         this.doc = new Document(document);
         this.mode = mode;
+        this.parts = new BodyParts(this, editorThread);
         this.binding = new Binding(editorThread, doc, display, this::fire, () -> {
             writeDisplay();
             fire(Change.POSE);
@@ -485,9 +486,10 @@ public final class EditorSession implements AutoCloseable {
         }
     }
 
-    /** Stops the background binder. */
+    /** Stops the background binder and cutting. */
     @Override
     public void close() {
         binding.close();
+        parts.close();
     }
 }

@@ -79,7 +79,7 @@ public final class EngineExport {
             session.pose().applyTo(c.skeleton());
         }
         // with the body parts on, each part (as the map in use cuts it, hand edits too) is its own slot
-        PartedCharacter parts = session.parts().on() ? PartedCharacter.of(c, session.parts().map()) : null;
+        PartedCharacter parts = session.parts().on() ? PartedCharacter.of(c, session.parts().mapNow()) : null;
         this.job = new ExportJob(c, posed ? "current" : null, resolved, maxInfluences, parts);
     }
 

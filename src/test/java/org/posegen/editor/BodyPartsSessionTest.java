@@ -5,7 +5,9 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNotSame;
 import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -25,6 +27,12 @@ class BodyPartsSessionTest extends PoseDocumentTestBase {
         return model.parts().map().groups().partOf(model.rig().indexOf("head"));
     }
 
+    /** Turns the parts on and waits for the background to cut them. */
+    private void partsOn() {
+        model.parts().setOn(true);
+        thread.awaitParts(model);
+    }
+
     @Test
     void partsOnIsOneUndoStepAndCutsTheBoundCharacter() {
         model.bindNow();
@@ -32,6 +40,11 @@ class BodyPartsSessionTest extends PoseDocumentTestBase {
         model.parts().setOn(true);
         assertTrue(model.parts().on());
         assertEquals("Undo Body parts on", model.undoName());
+        assertTrue(model.parts().cutting(), "cut in the background");
+        assertNull(model.parts().shown(), "the one canvas until the first cut arrives");
+        assertNull(model.parts().map(), "no map before it is made");
+        thread.awaitParts(model);
+        assertTrue(model.parts().lastMillis() >= 0);
         PartedCharacter pc = model.parts().shown();
         assertNotNull(pc);
         assertEquals(model.parts().map().partCount(), pc.partCount());
@@ -48,7 +61,7 @@ class BodyPartsSessionTest extends PoseDocumentTestBase {
 
     @Test
     void aBrushStrokeIsOneEditShownTintedWhileDrawn() {
-        model.parts().setOn(true);
+        partsOn();
         model.parts().setTinted(true);
         model.setMode(Mode.FIT);
         int head = head();
@@ -91,7 +104,7 @@ class BodyPartsSessionTest extends PoseDocumentTestBase {
 
     @Test
     void aCutIsOneEdit() {
-        model.parts().setOn(true);
+        partsOn();
         int head = head();
         double x = model.parts().map().groups().joint(head)[0];
         int below = belowHead(model.parts(), head);
@@ -109,9 +122,73 @@ class BodyPartsSessionTest extends PoseDocumentTestBase {
         assertArrayEquals(after, model.document().partLabels(model.document().partKey()));
     }
 
+    /** A cut across the neck {@code dy} px below the automatic one (picture pixels, x y per point). */
+    private float[] neckCut(int dy) {
+        int head = head();
+        double x = model.parts().map().groups().joint(head)[0];
+        float y = belowHead(model.parts(), head) + dy;
+        return new float[]{(float) x - 15, y, (float) x + 15, y};
+    }
+
+    @Test
+    void aCutMadeForAnOlderMapIsDroppedWhenANewerEditCameMeanwhile() {
+        partsOn();
+        PartedCharacter first = model.parts().shown();
+        assertTrue(model.parts().cut(neckCut(6), 12));
+        assertTrue(model.parts().cutting(), "the new map is cut in the background");
+        assertSame(first, model.parts().shown(), "meanwhile the view keeps the last parts");
+        thread.awaitTask(); // the first cut's result is waiting for the editor's thread
+        assertTrue(model.parts().cut(neckCut(14), 12), "a second edit before it is installed");
+        short[] latest = model.document().partLabels(model.document().partKey()).clone();
+        thread.drain();
+        assertSame(first, model.parts().shown(), "the result for the first edit is not installed");
+        assertTrue(model.parts().cutting(), "the second edit is cut instead");
+        thread.awaitParts(model);
+        assertNotSame(first, model.parts().shown());
+        assertArrayEquals(latest, model.parts().shown().map().labels(), "the parts shown are those of the latest edit");
+    }
+
+    @Test
+    void undoWhileCuttingEndsWithTheMapBeforeTheEdit() {
+        partsOn();
+        PartedCharacter first = model.parts().shown();
+        short[] auto = model.parts().map().labels().clone();
+        assertTrue(model.parts().cut(neckCut(6), 12));
+        assertTrue(model.parts().cutting());
+        thread.awaitTask();
+        model.undo();
+        thread.drain();
+        assertSame(first, model.parts().shown(), "the cut's result arrived after the undo: not installed");
+        assertArrayEquals(auto, model.parts().map().labels(), "the map in use is the one before the cut");
+        thread.awaitParts(model);
+        assertArrayEquals(auto, model.parts().shown().map().labels(), "and so are the parts shown");
+        model.redo();
+        thread.awaitParts(model);
+        assertArrayEquals(model.document().partLabels(model.document().partKey()), model.parts().shown().map().labels());
+    }
+
+    @Test
+    void partsThatCannotBeCutAreANoticeNotAnException() {
+        short[] bad = new short[TestDocuments.W * TestDocuments.H];
+        java.util.Arrays.fill(bad, (short) 99); // a part the map does not have, on every pixel
+        model.document().change(() -> model.document().setPartLabels(model.document().partKey(), bad));
+        model.parts().setOn(true);
+        thread.awaitParts(model); // the background fails
+        assertNull(model.parts().shown(), "the one canvas is shown");
+        assertNull(model.parts().map());
+        String why = model.parts().failure();
+        assertNotNull(why);
+        String notice = model.takeNotice();
+        assertNotNull(notice);
+        assertTrue(notice.startsWith("Body parts could not be cut: ") && notice.contains(why), notice);
+        assertFalse(model.parts().cutting(), "not tried again for the same document");
+        model.undo(); // the parts off again
+        assertNull(model.parts().failure());
+    }
+
     @Test
     void partsAndAnEditedMapSaveAndReopenTheSame() throws Exception {
-        model.parts().setOn(true);
+        partsOn();
         model.setMode(Mode.FIT);
         model.parts().beginBrush(head());
         model.parts().brushDab(200, 150, 8);
@@ -125,7 +202,7 @@ class BodyPartsSessionTest extends PoseDocumentTestBase {
         try {
             other.loader().openProject(file);
             assertTrue(other.parts().on());
-            assertArrayEquals(labels, other.parts().map().labels(), "the part map reopens pixel for pixel");
+            assertArrayEquals(labels, other.parts().mapNow().labels(), "the part map reopens pixel for pixel");
             assertFalse(other.canUndo(), "opening is not an edit");
             // parts off saves no parts, and a project without them opens with them off
             other.parts().setOn(false);

@@ -94,6 +94,7 @@ class EngineExportTest extends PoseDocumentTestBase {
     @Test
     void withBodyPartsOnEachPartOfTheMapInUseIsItsOwnSlot() throws Exception {
         model.parts().setOn(true);
+        thread.awaitParts(model);
         model.setMode(org.posegen.editor.document.Mode.FIT);
         int head = model.parts().map().groups().partOf(model.rig().indexOf("head"));
         model.parts().beginBrush(head);

@@ -25,11 +25,37 @@ final class ModelThread implements Executor {
 
     /** Runs queued tasks until the model has finished binding (at most 20 s). */
     void awaitBinding(EditorSession m) {
+        await(() -> m.binding().isBinding(), "binding");
+    }
+
+    /** Runs queued tasks until the model has finished binding and cutting its body parts (at most 20 s each). */
+    void awaitParts(EditorSession m) {
+        awaitBinding(m);
+        await(() -> m.parts().cutting(), "cutting the body parts");
+    }
+
+    /** Waits until the background has handed a task to this thread (at most 20 s), without running it. */
+    void awaitTask() {
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(20);
+        while (queue.isEmpty()) {
+            if (System.nanoTime() > end) {
+                fail("no task arrived within 20 s");
+            }
+            try {
+                Thread.sleep(5);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                fail("interrupted");
+            }
+        }
+    }
+
+    private void await(java.util.function.BooleanSupplier busy, String what) {
         long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(20);
         try {
-            while (m.binding().isBinding()) {
+            while (busy.getAsBoolean()) {
                 if (System.nanoTime() > end) {
-                    fail("binding did not finish within 20 s");
+                    fail(what + " did not finish within 20 s");
                 }
                 Runnable r = queue.poll(50, TimeUnit.MILLISECONDS);
                 if (r != null) {

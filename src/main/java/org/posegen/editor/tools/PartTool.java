@@ -30,6 +30,9 @@ abstract class PartTool extends Tool {
         if (!c.model().parts().on()) {
             return label() + ": the body parts are off (Skinning ▸ Body Parts turns them on)";
         }
+        if (c.model().parts().map() == null) {
+            return label() + ": cutting body parts…";
+        }
         return label() + ": " + howTo();
     }
 

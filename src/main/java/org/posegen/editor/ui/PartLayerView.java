@@ -11,6 +11,7 @@ import com.jogamp.opengl.GL;
 import org.posegen.editor.BodyParts;
 import org.posegen.editor.tools.PartCutTool;
 import org.posegen.editor.tools.Tool;
+import org.posegen.parts.PartMapImage;
 import org.posegen.parts.PartedCharacter;
 import org.posegen.picking.Camera;
 import org.posegen.render.MeshLayer;
@@ -19,7 +20,7 @@ import org.posegen.render.SceneRenderer;
 /**
  * What the view draws of the body parts: with parts shown (pose mode, parts on, bound) one
  * {@link MeshLayer} per part over the scene's main layer, which is hidden, each with its own mesh,
- * texture (tinted when the tint is on), triangle order and its part's draw rank; otherwise the main
+ * texture (tinted in its part's colour when the tint is on), triangle order and its part's draw rank; otherwise the main
  * layer with the picture, or the picture tinted by part. Uploads only when {@link BodyParts#revision()}
  * moved; per frame it deforms the parts and updates their positions. Also paints the cut tool's
  * stroke. GL methods on the GL thread with the context current.
@@ -56,7 +57,7 @@ final class PartLayerView {
             for (int p = 0; p < n; p++) {
                 layers[p].setMesh(gl, pc.mesh(p));
                 layers[p].setTriangleOrder(gl, pc.triangleOrder(p));
-                layers[p].setPicture(gl, parts.texture(p));
+                layers[p].setPicture(gl, pc.texture(p));
                 layers[p].drawOrder(1 + pc.map().groups().drawRank(p));
             }
             BufferedImage want = main != null ? main : picture;
@@ -67,9 +68,10 @@ final class PartLayerView {
             uploaded = parts.revision();
         }
         if (pc != null) {
-            pc.deform();
+            parts.deformShown();
             for (int p = 0; p < layers.length; p++) {
                 layers[p].updatePositions(gl, pc.positions(p));
+                layers[p].tint(PartMapImage.colour(p), parts.tinted() ? (float) PartMapImage.TINT : 0f);
             }
         }
         r.mainLayer().visible(pc == null);

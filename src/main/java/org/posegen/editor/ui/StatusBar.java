@@ -71,7 +71,8 @@ final class StatusBar extends JPanel {
         right.add(frame);
         add(right, BorderLayout.EAST);
         model.addListener(c -> {
-            if (c.contains(Change.SELECTION) || c.contains(Change.POSE) || c.contains(Change.RIG) || c.contains(Change.BINDING) || c.contains(Change.MODE)) {
+            if (c.contains(Change.SELECTION) || c.contains(Change.POSE) || c.contains(Change.RIG) || c.contains(Change.BINDING) || c.contains(Change.MODE)
+                    || c.contains(Change.PARTS)) {
                 refresh();
             }
             if (c.contains(Change.DOCUMENT)) {
@@ -134,10 +135,17 @@ final class StatusBar extends JPanel {
             bone.setText("No bone selected");
         }
         refreshWeight(b);
-        boolean working = model.binding().isBinding();
+        boolean cutting = model.parts().cutting();
+        boolean working = model.binding().isBinding() || cutting;
         busy.setVisible(working);
-        if (working) {
+        binding.setToolTipText(null);
+        if (model.binding().isBinding()) {
             binding.setText("Binding…");
+        } else if (cutting) {
+            binding.setText("Cutting body parts…");
+        } else if (model.parts().failure() != null) {
+            binding.setText("Body parts failed");
+            binding.setToolTipText(model.parts().failure());
         } else if (model.binding().failure() != null) {
             binding.setText("Binding failed");
             binding.setToolTipText(model.binding().failure());

@@ -5,7 +5,6 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
-import java.util.ArrayDeque;
 import java.util.Queue;
 
 import org.junit.jupiter.api.AfterEach;
@@ -27,7 +26,7 @@ import org.posegen.testutil.TestRigs;
 
 /** The pointer tools without a window: a camera, a picker and the model, pointer positions in screen pixels. */
 class ToolsTest {
-    private final Queue<Runnable> queue = new ArrayDeque<>();
+    private final Queue<Runnable> queue = new java.util.concurrent.ConcurrentLinkedQueue<>();
     private EditorSession model;
     private final Camera camera = new Camera();
     private final Picker picker = new Picker(5, 14);
@@ -223,6 +222,20 @@ class ToolsTest {
         assertTrue(Math.abs(model.pose().rotation(model.rig().indexOf("shoulder_r"))) > 1e-6, "the shoulder turned");
     }
 
+    /** Runs what the background hands to the model's thread until the part map is made (at most 20 s). */
+    private void awaitMap() {
+        long end = System.nanoTime() + 20_000_000_000L;
+        while (model.parts().map() == null) {
+            assertTrue(System.nanoTime() < end, "the part map was not made within 20 s");
+            Runnable r = queue.poll();
+            if (r != null) {
+                r.run();
+            } else {
+                Thread.onSpinWait();
+            }
+        }
+    }
+
     @Test
     void thePartBrushGrowsThePartPressedInWithOneEditPerStroke() {
         PartBrushTool brush = new PartBrushTool();
@@ -230,6 +243,10 @@ class ToolsTest {
         assertFalse(model.canUndo(), "parts off: the brush does nothing");
         model.parts().setOn(true);
         model.setMode(brush.mode());
+        assertEquals("Part brush: cutting body parts…", brush.hint(context), "the map is made in the background");
+        brush.pressed(context, at(200, 60));
+        assertFalse(model.parts().brushing(), "meanwhile the brush does nothing");
+        awaitMap();
         int head = model.parts().partAt(200, 60), torso = model.parts().partAt(200, 160);
         assertTrue(head != torso && head >= 0 && torso >= 0);
         brush.pressed(context, at(200, 60));
@@ -248,6 +265,7 @@ class ToolsTest {
     @Test
     void theCutToolSeparatesAlongTheStrokeWithOneEdit() {
         model.parts().setOn(true);
+        awaitMap();
         PartCutTool cut = new PartCutTool();
         model.setMode(cut.mode());
         int head = model.parts().map().groups().partOf(model.rig().indexOf("head"));
