@@ -8,6 +8,7 @@ import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
+import java.awt.event.MouseWheelEvent;
 import java.awt.geom.Path2D;
 import java.util.Locale;
 
@@ -20,9 +21,12 @@ import javax.swing.UIManager;
 
 import org.posegen.animation.Ease;
 import org.posegen.animation.Timeline;
+import org.posegen.editor.TimeScale;
 
 /**
- * The timeline's ruler: seconds and frame ticks, a diamond per key, the playhead. Pressing the
+ * The timeline's ruler: seconds and frame ticks, a diamond per key, the playhead. Ctrl+wheel zooms
+ * in and out around the mouse, the wheel scrolls a zoomed ruler (the view is a {@link TimeScale}), and
+ * the view follows the playhead while playing; labels stay readable at any zoom. Pressing the
  * ruler moves the playhead there (on the frame grid) and dragging scrubs, the character following;
  * a key dragged by its diamond moves to another time in one edit when let go; the right button on a
  * diamond opens its menu (the ease to the next key, delete). Named {@code timeline.ruler} for the
@@ -42,6 +46,7 @@ final class TimelineRuler extends JComponent {
     private static final Color PLAYHEAD = new Color(0xFF5C5C);
 
     private final TimelineCommands t;
+    private final TimeScale scale = new TimeScale(MARGIN);
     private int draggedKey = -1;
     private double dragTime;
     private boolean keyMoved;
@@ -55,26 +60,47 @@ final class TimelineRuler extends JComponent {
         Mouse m = new Mouse();
         addMouseListener(m);
         addMouseMotionListener(m);
+        addMouseWheelListener(this::wheel);
     }
 
     private Timeline timeline() {
         return t.clips().timeline();
     }
 
-    /** Seconds the ruler shows: the clip and a second more, at least 2. */
+    /** Seconds the ruler can show: the clip and a second more, at least 2. */
     double length() {
         return Math.max(2, Math.ceil(Math.max(timeline().duration(), t.playback().time()) + 1));
     }
 
+    /** The ruler's view of time, brought up to the clip's length (and to the playhead while playing). */
+    TimeScale scale() {
+        scale.setLength(length());
+        if (t.playback().isPlaying()) {
+            scale.reveal(t.playback().time());
+        }
+        return scale;
+    }
+
     /** The x of time {@code s} seconds. */
     int x(double s) {
-        return (int) Math.round(MARGIN + s / length() * (getWidth() - 2 * MARGIN));
+        return (int) Math.round(scale().x(s, getWidth()));
     }
 
     /** The time at x, on the frame grid. */
     double time(int x) {
-        double s = (x - MARGIN) / (double) Math.max(1, getWidth() - 2 * MARGIN) * length();
-        return timeline().snap(Math.max(0, s));
+        return timeline().snap(Math.max(0, scale().time(x, getWidth())));
+    }
+
+    /** Ctrl+wheel zooms around the mouse; the wheel (or Shift+wheel) scrolls by a tenth of the view. */
+    private void wheel(MouseWheelEvent e) {
+        TimeScale sc = scale();
+        double notches = e.getPreciseWheelRotation();
+        if (e.isControlDown()) {
+            sc.zoom(Math.pow(1.25, -notches), sc.time(e.getX(), getWidth()));
+        } else {
+            sc.scroll(notches * sc.span() / 10);
+        }
+        repaint();
     }
 
     /** The key whose diamond is at x, or -1. */
@@ -101,23 +127,32 @@ final class TimelineRuler extends JComponent {
         g.setColor(bg == null ? Color.DARK_GRAY : bg.darker());
         g.fillRect(0, 0, w, h);
         Timeline tl = timeline();
-        double len = length();
+        TimeScale sc = scale();
         // the clip's span
         g.setColor(new Color(0x3A4A66));
         g.fillRect(x(0), 14, Math.max(0, x(tl.duration()) - x(0)), h - 20);
         // frame ticks where they are far enough apart, and whole seconds
         g.setColor(fg == null ? Color.LIGHT_GRAY : fg);
         g.setFont(g.getFont().deriveFont(10f));
-        double perFrame = (w - 2.0 * MARGIN) / len / tl.fps();
-        int frames = (int) Math.ceil(len * tl.fps());
-        for (int f = 0; f <= frames && perFrame >= 4; f++) {
-            int x = x(f / tl.fps());
-            g.drawLine(x, h - 6, x, h - 3);
+        double viewEnd = sc.start() + sc.span();
+        double perFrame = (w - 2.0 * MARGIN) / sc.span() / tl.fps();
+        if (perFrame >= 4) {
+            for (long f = (long) Math.floor(sc.start() * tl.fps()); f <= viewEnd * tl.fps(); f++) {
+                int x = x(f / tl.fps());
+                g.drawLine(x, h - 6, x, h - 3);
+            }
         }
-        for (int s = 0; s <= len; s++) {
-            int x = x(s);
+        double step = sc.labelStep(w);
+        for (long i = (long) Math.ceil(sc.start() / step - 1e-9); i * step <= viewEnd + 1e-9; i++) {
+            int x = x(i * step);
             g.drawLine(x, 10, x, h - 3);
-            g.drawString(s + " s", x + 3, 10);
+            g.drawString(label(i * step), x + 3, 10);
+        }
+        if (sc.zoomed()) { // where the view lies in the whole length
+            int bar = (int) Math.round(sc.span() / sc.length() * w);
+            int at = (int) Math.round(sc.start() / sc.length() * w);
+            g.setColor(new Color(0x80FFFFFF, true));
+            g.fillRect(at, h - 2, Math.max(8, bar), 2);
         }
         // keys
         for (int k = 0; k < tl.keyCount(); k++) {
@@ -245,6 +280,16 @@ final class TimelineRuler extends JComponent {
             }
             repaint();
         }
+    }
+
+    /** A tick's label: "2 s", "0.25 s", "1:30" from a minute on. */
+    static String label(double seconds) {
+        if (seconds >= 60) {
+            long whole = Math.round(seconds);
+            return String.format(Locale.ROOT, "%d:%02d", whole / 60, whole % 60);
+        }
+        String v = String.format(Locale.ROOT, "%.2f", seconds).replaceAll("\\.?0+$", "");
+        return v + " s";
     }
 
     /** "0.50 s · frame 12 of 25": the playhead for the panel's label. */

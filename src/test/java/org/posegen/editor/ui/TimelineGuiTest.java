@@ -260,4 +260,31 @@ class TimelineGuiTest extends DefaultWindowGuiTest {
         assertEquals("Undo Open clip lying.json", GuiDriver.get(() -> gui.model().undoName()));
         assertTrue(gui.prompts.failures.isEmpty(), gui.prompts.failures.toString());
     }
+
+    @Test
+    @Order(9)
+    void ctrlWheelZoomsTheRulerAroundTheMouseAndTheWheelScrollsIt() {
+        int w0 = ruler(1).x - ruler(0).x;
+        Point at = ruler(1);
+        gui.robot.mouseMove(at.x, at.y);
+        gui.idle();
+        gui.robot.keyPress(KeyEvent.VK_CONTROL);
+        gui.robot.mouseWheel(-3); // away from the user: closer
+        gui.robot.keyRelease(KeyEvent.VK_CONTROL);
+        gui.idle();
+        int w1 = ruler(1).x - ruler(0).x;
+        assertTrue(w1 > 1.5 * w0, "a second is wider after zooming in: " + w0 + " -> " + w1 + " px");
+        assertEquals(at.x, ruler(1).x, 3, "the time under the mouse stayed under it");
+        gui.screenshot("timeline-zoomed");
+        gui.robot.mouseWheel(2); // scroll later
+        gui.idle();
+        assertTrue(ruler(1).x < at.x - 5, "scrolling moved the view to later times");
+        assertEquals(w1, ruler(1).x - ruler(0).x, 1, "scrolling keeps the zoom");
+        gui.robot.keyPress(KeyEvent.VK_CONTROL);
+        gui.robot.mouseWheel(40);
+        gui.robot.keyRelease(KeyEvent.VK_CONTROL);
+        gui.idle();
+        assertEquals(w0, ruler(1).x - ruler(0).x, 1, "zooming out stops at the whole clip");
+        assertTrue(gui.prompts.failures.isEmpty(), gui.prompts.failures.toString());
+    }
 }
