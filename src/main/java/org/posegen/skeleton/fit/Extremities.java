@@ -15,12 +15,14 @@ final class Extremities {
     /** A branch must stand out this fraction of the character's height beyond the body to count. */
     static final double MIN_BRANCH = 0.05;
     static final int MAX_ENDS = 12;
+    /** A foot's end lies below this fraction of the character's height from its top. */
+    static final double FEET = 0.8;
 
     /** One limb end: its cell and how far its branch stands out beyond the body, in cells. */
     record End(int cell, double reach) {
     }
 
-    /** The five ends of a biped, as cells. */
+    /** The five ends of a biped, as cells; -1 for a hand or second foot the silhouette does not show apart. */
     record Ends(int head, int handL, int handR, int footL, int footR, int found) {
     }
 
@@ -72,22 +74,31 @@ final class Extremities {
         return ends;
     }
 
-    /** @throws FitException when the ends do not make a biped */
-    static Ends match(List<End> ends, WorkMask m) {
-        if (ends.size() < 5) {
+    /**
+     * Matches the ends to the biped. A hand not found is -1 (an arm drawn along the body), and so is
+     * {@code footR} when only one end lies low enough to be a foot (legs drawn together).
+     *
+     * @throws FitException when the ends show no head above a foot
+     */
+    static Ends match(List<End> ends, WorkMask m, double top, double height) {
+        if (ends.size() < 2) {
             throw new FitException("no recognisable biped: the silhouette has " + ends.size()
                     + " limb end(s), and a head, two hands and two feet are needed");
         }
         List<End> rest = new ArrayList<>(ends);
         rest.sort((a, b) -> Integer.compare(b.cell / m.w, a.cell / m.w)); // lowest first
-        End f1 = rest.remove(0), f2 = rest.remove(0);
+        double feetFrom = top + FEET * height;
+        if (rest.get(0).cell / m.w < feetFrom) {
+            throw new FitException("no recognisable biped: no limb end in the lowest fifth of the silhouette to stand on (of "
+                    + ends.size() + " limb end(s))");
+        }
+        End f1 = rest.remove(0);
+        End f2 = rest.get(0).cell / m.w >= feetFrom && rest.size() > 1 ? rest.remove(0) : null;
         double sumX = 0, cnt = 0;
-        int top = m.h;
         for (int i = 0; i < m.in.length; i++) {
             if (m.in[i]) {
                 sumX += i % m.w;
                 cnt++;
-                top = Math.min(top, i / m.w);
             }
         }
         double cx = sumX / cnt;
@@ -99,6 +110,10 @@ final class Extremities {
                 best = score;
                 head = e;
             }
+        }
+        if (head == null) {
+            throw new FitException("no recognisable biped: the silhouette has " + ends.size()
+                    + " limb end(s), and a head, two hands and two feet are needed");
         }
         rest.remove(head);
         int hx = head.cell % m.w;
@@ -114,11 +129,12 @@ final class Extremities {
                 }
             }
         }
-        if (left == null || right == null) {
-            throw new FitException("no recognisable biped: no arm found on the picture's " + (left == null ? "left" : "right")
-                    + " of the head");
+        int footL = f1.cell, footR = -1;
+        if (f2 != null) {
+            boolean f1Left = f1.cell % m.w <= f2.cell % m.w;
+            footL = f1Left ? f1.cell : f2.cell;
+            footR = f1Left ? f2.cell : f1.cell;
         }
-        boolean f1Left = f1.cell % m.w <= f2.cell % m.w;
-        return new Ends(head.cell, left.cell, right.cell, f1Left ? f1.cell : f2.cell, f1Left ? f2.cell : f1.cell, ends.size());
+        return new Ends(head.cell, left == null ? -1 : left.cell, right == null ? -1 : right.cell, footL, footR, ends.size());
     }
 }

@@ -12,49 +12,96 @@ import java.util.List;
  * widths find the wrist (the narrowest point before a hand that widens again) and the path's shape
  * finds the ankle, elbow and knee (the bend); on a straight limb they go where a person's
  * proportions put them, with a lower confidence ({@link Head} places the chin and the top of the
- * head). Limb joints then move across onto the limb's centre line ({@link CentreLine}).
+ * head). Limb joints then move across onto the limb's centre line ({@link CentreLine}). Limbs the
+ * silhouette does not show apart (a hand on the hip, an arm along the body, legs together) are cut
+ * free by {@link Cuts} and the fit runs again; the joints a cut makes up get a low confidence.
+ * Cell coordinates; one instance per fit, not shared between threads.
  */
 final class Placement {
     final double[] joints = new double[2 * Biped.JOINT_COUNT];
     final double[] confidence = new double[Biped.JOINT_COUNT];
 
-    private final WorkMask m;
-    private final float[] inside;
-    private final double height;
+    /** The shoulder line's and the hips' usual depth below the top of the head, as fractions of the height. */
+    static final double SHOULDERS = 0.26, HIPS = SHOULDERS + 0.31;
+    /** An arm's usual length (shoulder to the tip of the hand) and half width, as fractions of the height. */
+    static final double ARM = 0.31, ARM_HALF = 0.028;
+    /** At most this many fits, each with the cuts the one before asked for. */
+    private static final int PASSES = 4;
 
-    private Placement(WorkMask m, float[] inside, double height) {
+    final WorkMask m;
+    private final float[] inside;
+    private final double top, height;
+    private final Cuts.Plan plan;
+    private final boolean mayCut;
+
+    private Placement(WorkMask m, float[] inside, double top, double height, Cuts.Plan plan, boolean mayCut) {
         this.m = m;
         this.inside = inside;
+        this.top = top;
         this.height = height;
+        this.plan = plan;
+        this.mayCut = mayCut;
     }
 
-    /** @throws FitException when the silhouette is not a biped */
-    static Placement fit(WorkMask m) {
-        float[] inside = DistanceTransform.inside(m.in, m.w, m.h);
-        int top = m.h, bottom = -1;
-        for (int i = 0; i < m.in.length; i++) {
-            if (m.in[i]) {
-                top = Math.min(top, i / m.w);
-                bottom = Math.max(bottom, i / m.w);
+    /**
+     * Fits, opening the loops of hands on hips first; when a pass finds an arm or the legs that the
+     * silhouette does not show apart, it is cut free ({@link Cuts}) and the fit runs again.
+     *
+     * @throws FitException when the silhouette is not a biped
+     */
+    static Placement fit(WorkMask m0) {
+        int top = m0.h, bottom = -1;
+        for (int i = 0; i < m0.in.length; i++) {
+            if (m0.in[i]) {
+                top = Math.min(top, i / m0.w);
+                bottom = Math.max(bottom, i / m0.w);
             }
         }
         double height = bottom - top + 1;
-        Geodesics g = new Geodesics(m, inside);
-        List<Extremities.End> ends = Extremities.find(m, inside, g, height);
-        Extremities.Ends e = Extremities.match(ends, m);
-        Placement p = new Placement(m, inside, height);
-        p.place(g, e, ends.size());
-        return p;
+        Cuts.Plan plan = new Cuts.Plan(m0.in.length);
+        if (bottom >= 0) {
+            Cuts.loops(m0, top, height, plan);
+        }
+        for (int pass = 0; ; pass++) {
+            WorkMask m = plan.any() ? m0.cut(plan.cells) : m0;
+            float[] inside = DistanceTransform.inside(m.in, m.w, m.h);
+            Geodesics g = new Geodesics(m, inside);
+            try {
+                List<Extremities.End> ends = Extremities.find(m, inside, g, height);
+                Extremities.Ends e = Extremities.match(ends, m, top, height);
+                Placement p = new Placement(m, inside, top, height, plan, pass < PASSES - 1);
+                p.place(g, e, ends.size());
+                return p;
+            } catch (Cuts.Needed n) {
+                plan.passes++; // the pass added its cut to the plan
+            }
+        }
     }
 
     private void place(Geodesics g, Extremities.Ends e, int found) {
         int[] pred = new int[m.in.length];
         g.medialTree(e.head(), null, pred);
-        int[] legL = Geodesics.pathTo(pred, e.footL()), legR = Geodesics.pathTo(pred, e.footR());
-        int[] armL = Geodesics.pathTo(pred, e.handL()), armR = Geodesics.pathTo(pred, e.handR());
+        int[] legL = Geodesics.pathTo(pred, e.footL());
+        if (e.footR() < 0) {
+            Cuts.legs(m, plan.cells, e.footL() % m.w + 0.5, e.footL() / m.w, top + HIPS * height);
+            plan.legs = true;
+            needCut(new Trace(legL, m, inside), "no recognisable biped: one foot found, the legs are not apart");
+        }
+        int[] legR = Geodesics.pathTo(pred, e.footR());
+        int[] armL = e.handL() < 0 ? null : Geodesics.pathTo(pred, e.handL());
+        int[] armR = e.handR() < 0 ? null : Geodesics.pathTo(pred, e.handR());
         int jp = common(legL, legR);
-        int jaL = Math.max(common(armL, legL), common(armL, legR));
-        int jaR = Math.max(common(armR, legL), common(armR, legR));
+        int jaL = armL == null ? -1 : Math.max(common(armL, legL), common(armL, legR));
+        int jaR = armR == null ? -1 : Math.max(common(armR, legL), common(armR, legR));
+        if (jaL < 0 && jaR < 0) { // no arm: the shoulders at their usual depth
+            jaL = 0;
+            while (jaL < jp - 2 && legL[jaL] / m.w < top + SHOULDERS * height) {
+                jaL++;
+            }
+            jaR = jaL;
+        }
+        jaL = jaL < 0 ? jaR : jaL;
+        jaR = jaR < 0 ? jaL : jaR;
         Trace spine = new Trace(java.util.Arrays.copyOf(legL, Math.max(2, jp)), m, inside);
         // The torso: the widest part of the spine path between the arms' and the legs' parting.
         int t0 = Math.min(Math.min(jaL, jaR), jp - 1), t1 = Math.max(t0, jp - 1);
@@ -65,8 +112,8 @@ final class Placement {
             }
         }
         double rTorso = spine.r[torsoIdx];
-        Trace aL = new Trace(java.util.Arrays.copyOfRange(armL, Math.max(0, jaL - 1), armL.length), m, inside);
-        Trace aR = new Trace(java.util.Arrays.copyOfRange(armR, Math.max(0, jaR - 1), armR.length), m, inside);
+        Trace aL = armL == null ? null : new Trace(java.util.Arrays.copyOfRange(armL, Math.max(0, jaL - 1), armL.length), m, inside);
+        Trace aR = armR == null ? null : new Trace(java.util.Arrays.copyOfRange(armR, Math.max(0, jaR - 1), armR.length), m, inside);
         Trace lL = new Trace(java.util.Arrays.copyOfRange(legL, Math.max(0, jp - 1), legL.length), m, inside);
         Trace lR = new Trace(java.util.Arrays.copyOfRange(legR, Math.max(0, jp - 1), legR.length), m, inside);
         Trace[] limbs = {aL, aR, lL, lR};
@@ -74,8 +121,10 @@ final class Placement {
         double rMax = 0;
         for (int i = 0; i < 4; i++) {
             Trace t = limbs[i];
-            rLimb[i] = t.medianWidth(0.35 * t.length(), 0.75 * t.length());
-            rMax = Math.max(rMax, rLimb[i]);
+            if (t != null) {
+                rLimb[i] = t.medianWidth(0.35 * t.length(), 0.75 * t.length());
+                rMax = Math.max(rMax, rLimb[i]);
+            }
         }
         double rOpen = Math.min(0.85 * rTorso, Math.max(0.6 * rTorso, 1.3 * rMax));
         boolean[] torso = torso(rOpen, spine.cells[torsoIdx]);
@@ -84,6 +133,9 @@ final class Placement {
         double[] rootArc = new double[4];
         for (int i = 0; i < 4; i++) {
             Trace t = limbs[i];
+            if (t == null) {
+                continue;
+            }
             int last = -1;
             for (int k = 0; k < t.size(); k++) {
                 if (torso[t.cells[k]]) {
@@ -100,13 +152,13 @@ final class Placement {
             }
             set(rootJoint[i], roots[i]);
         }
-        double crotch = crotch(lL, lR);
+        double crotch = BodyShape.crotch(m, lL, lR);
         for (int i = 2; i < 4 && !Double.isNaN(crotch); i++) {
             // a hip sits one leg half width above the top of the gap between the legs (trousers or a
             // skirt wider than the torso can make the torso reach further down)
             double want = crotch - rLimb[i];
             if (want < roots[i][1]) {
-                double[] below = pointAtHeight(limbs[i], crotch + rLimb[i]);
+                double[] below = BodyShape.pointAtHeight(limbs[i], crotch + rLimb[i]);
                 int k = limbs[i].indexAt(rootArc[i]);
                 while (k > 0 && limbs[i].y[k] > want) {
                     k--;
@@ -116,9 +168,13 @@ final class Placement {
                 set(rootJoint[i], roots[i]);
             }
         }
-        checkLimbs(limbs, rootArc, rLimb, rTorso);
+        cutTouchingLimbs(limbs, roots, rootArc, rLimb, rTorso, spine, crotch);
         for (int side = 0; side < 2; side++) {
-            placeArm(limbs[side], rootArc[side], 4 + 4 * side);
+            if (BodyShape.nearLoopCut(m, limbs[side], plan.loops)) {
+                placeLoopArm(limbs[side], rootArc[side], rLimb[side], 4 + 4 * side);
+            } else {
+                placeArm(limbs[side], rootArc[side], 4 + 4 * side);
+            }
             placeLeg(limbs[2 + side], rootArc[2 + side], 12 + 4 * side);
         }
         for (int i = 0; i < 4; i++) {
@@ -126,6 +182,14 @@ final class Placement {
             double maxHalf = 2 * rLimb[i] + 2;
             centre(r + 1, r, r + 2, maxHalf);
             centre(r + 2, i < 2 ? r + 1 : r + 1, i < 2 ? r + 3 : r + 2, i < 2 ? maxHalf : 1.6 * rLimb[i] + 1);
+        }
+        for (int side = 0; side < 2; side++) { // what a cut made up is unsure
+            if (plan.alongBody[side]) {
+                cap(4 + 4 * side, 0.6, 0.3, 0.3, 0.3);
+            }
+            if (plan.legs) {
+                cap(12 + 4 * side, 0.45, 0.35, 0.45, 0.5);
+            }
         }
         set(0, mid(roots[2], roots[3]));
         confidence[0] = Math.min(confidence[12], confidence[16]);
@@ -142,48 +206,86 @@ final class Placement {
         }
     }
 
-    /** The top of the gap between the legs (the first row, going down, with background between the two leg paths), or NaN. */
-    private double crotch(Trace a, Trace b) {
-        int top = (int) Math.floor(Math.min(a.y[0], b.y[0]));
-        int bottom = (int) Math.floor(Math.min(a.y[a.size() - 1], b.y[b.size() - 1]));
-        for (int y = Math.max(0, top); y <= bottom && y < m.h; y++) {
-            double[] pa = pointAtHeight(a, y + 0.5), pb = pointAtHeight(b, y + 0.5);
-            if (pa == null || pb == null) {
-                continue;
+
+
+    /**
+     * Arms and legs the silhouette does not show apart are cut free for the next pass: an arm not
+     * found, or not standing out as a limb, along the body below the shoulder line (the other
+     * arm's, or at its usual depth); legs parting far below where the hips usually are, from the top
+     * of their gap up to there. A leg that is no limb is refused.
+     */
+    private void cutTouchingLimbs(Trace[] limbs, double[][] roots, double[] rootArc, double[] rLimb, double rTorso, Trace spine,
+            double crotch) {
+        String why = null;
+        double shoulderY = 0, rArm = 0, good = 0;
+        boolean[] bad = new boolean[2];
+        for (int i = 0; i < 2; i++) {
+            String w = limbs[i] == null ? "no recognisable biped: no arm found on the picture's " + (i == 0 ? "left" : "right")
+                    + " of the head" : notALimb(i, limbs[i], rootArc[i], rLimb[i], rTorso);
+            bad[i] = w != null;
+            why = w != null ? w : why;
+            if (w == null) {
+                shoulderY += roots[i][1];
+                rArm += rLimb[i];
+                good++;
             }
-            int x0 = (int) Math.floor(Math.min(pa[0], pb[0])) + 1, x1 = (int) Math.floor(Math.max(pa[0], pb[0])) - 1;
-            for (int x = Math.max(0, x0); x <= x1 && x < m.w; x++) {
-                if (!m.in[y * m.w + x]) {
-                    return y;
+        }
+        shoulderY = good > 0 ? shoulderY / good : top + SHOULDERS * height;
+        rArm = good > 0 ? rArm / good : ARM_HALF * height;
+        if (why != null) {
+            double[] neck = BodyShape.pointAtHeight(spine, shoulderY);
+            double xMid = neck == null ? spine.x[0] : neck[0];
+            for (int i = 0; i < 2; i++) {
+                if (bad[i]) {
+                    plan.alongBody[i] = true;
+                    Cuts.alongBody(m, plan.cells, 2 * i - 1, xMid, shoulderY + 2.5 * rArm, shoulderY + ARM * height, 2 * rArm);
                 }
             }
+            needCut(spine, why);
         }
-        return Double.NaN;
+        double hips = shoulderY + (HIPS - SHOULDERS) * height, hipY = (roots[2][1] + roots[3][1]) / 2;
+        if (hipY > hips + 0.08 * height) {
+            Trace l = limbs[2], r = limbs[3];
+            boolean gap = !Double.isNaN(crotch);
+            double from = gap ? crotch + 0.5 : Math.max(l.y[l.size() - 1], r.y[r.size() - 1]);
+            double x = gap ? BodyShape.gapMiddle(m, l, r, crotch) : (l.x[l.size() - 1] + r.x[r.size() - 1]) / 2;
+            Cuts.legs(m, plan.cells, x, from, hips + 0.5 * (rLimb[2] + rLimb[3]));
+            plan.legs = true;
+            needCut(spine, "no recognisable biped: the legs part " + Math.round(100 * (hipY - hips) / height)
+                    + "% of the height below where hips are");
+        }
+        for (int i = 2; i < 4; i++) {
+            String w = notALimb(i, limbs[i], rootArc[i], rLimb[i], rTorso);
+            if (w != null) {
+                throw new FitException(w);
+            }
+        }
     }
 
-    /** The first point of the trace at height {@code y} (the trace going down), or null. */
-    private static double[] pointAtHeight(Trace t, double y) {
-        for (int i = 1; i < t.size(); i++) {
-            if ((t.y[i - 1] - y) * (t.y[i] - y) <= 0 && t.y[i] != t.y[i - 1]) {
-                double f = (y - t.y[i - 1]) / (t.y[i] - t.y[i - 1]);
-                return new double[]{t.x[i - 1] + f * (t.x[i] - t.x[i - 1]), y};
-            }
+
+    /**
+     * Asks for another pass with the cuts added, when one is left and the silhouette shows a head on
+     * a neck above a wider body (so a disc or a square is not cut into a biped).
+     */
+    private void needCut(Trace spine, String why) {
+        if (!mayCut || !BodyShape.showsNeck(spine, height)) {
+            throw new FitException(why);
+        }
+        throw new Cuts.Needed(why);
+    }
+
+
+    /** Why limb {@code i} (arms 0, 1, legs 2, 3) is not a limb, or null: a biped's limbs stand out from a wider body and are longer than wide. */
+    private String notALimb(int i, Trace t, double rootArc, double rLimb, double rTorso) {
+        String[] names = {"left arm", "right arm", "left leg", "right leg"};
+        double len = t.length() - rootArc;
+        double minLen = i >= 2 ? 0.2 * height : BodyShape.nearLoopCut(m, t, plan.loops) ? 0.06 * height : 0.12 * height; // a loop shows an arm apart
+        if (len < minLen || len < 3 * rLimb || rLimb > 0.8 * rTorso) {
+            return "no recognisable biped: the " + names[i] + " found is not a limb ("
+                    + Math.round(100 * len / height) + "% of the height long, " + Math.round(100 * 2 * rLimb / height)
+                    + "% wide, against a body " + Math.round(100 * 2 * rTorso / height) + "% wide)";
         }
         return null;
-    }
-
-    /** A biped's limbs stand out from a wider body and are longer than they are wide. */
-    private void checkLimbs(Trace[] limbs, double[] rootArc, double[] rLimb, double rTorso) {
-        String[] names = {"left arm", "right arm", "left leg", "right leg"};
-        for (int i = 0; i < 4; i++) {
-            double len = limbs[i].length() - rootArc[i];
-            double minLen = i < 2 ? 0.12 * height : 0.2 * height;
-            if (len < minLen || len < 3 * rLimb[i] || rLimb[i] > 0.8 * rTorso) {
-                throw new FitException("no recognisable biped: the " + names[i] + " found is not a limb ("
-                        + Math.round(100 * len / height) + "% of the height long, " + Math.round(100 * 2 * rLimb[i] / height)
-                        + "% wide, against a body " + Math.round(100 * 2 * rTorso / height) + "% wide)");
-            }
-        }
     }
 
     private void placeArm(Trace t, double s0, int j) {
@@ -222,7 +324,24 @@ final class Placement {
         double sW = shown * narrowArc + (1 - shown) * (sT - 0.07 * height);
         confidence[j + 2] = shown * clamp(0.5 + (after / t.r[iw] - 1.25)) + (1 - shown) * 0.4;
         set(j + 2, t.pointAt(sW));
-        set(j + 3, farthestFrom(t.pointAt(sW), t, sT));
+        set(j + 3, Tips.farthestFrom(m, height, t.pointAt(sW), t, sT));
+        placeMiddle(t, s0, sW, 0.52, j + 1);
+    }
+
+
+    /**
+     * An arm making a loop with the body: its wrist where it rejoins the body (one arm half width
+     * back from the cut that opened the loop), the hand's tip a hand's length (6% of the height)
+     * further on in the forearm's direction, over the body the hand lies on; the elbow at the bend.
+     */
+    private void placeLoopArm(Trace t, double s0, double r, int j) {
+        double sT = t.length(), sW = Math.max(s0, sT - r);
+        double[] w = t.pointAt(sW), back = t.pointAt(Math.max(s0, sW - 0.06 * height));
+        double dx = w[0] - back[0], dy = w[1] - back[1], len = Math.max(1e-9, Math.hypot(dx, dy));
+        set(j + 2, w);
+        set(j + 3, new double[]{w[0] + 0.06 * height * dx / len, w[1] + 0.06 * height * dy / len});
+        confidence[j + 2] = 0.55;
+        confidence[j + 3] = 0.35;
         placeMiddle(t, s0, sW, 0.52, j + 1);
     }
 
@@ -245,7 +364,7 @@ final class Placement {
         double[] bend = corner == null ? t.pointAt(bendArc) : corner, prop = t.pointAt(propArc);
         double[] ankle = {shown * bend[0] + (1 - shown) * prop[0], shown * bend[1] + (1 - shown) * prop[1]};
         set(j + 2, ankle);
-        set(j + 3, farthestFrom(ankle, t, sT));
+        set(j + 3, Tips.farthestFrom(m, height, ankle, t, sT));
         placeMiddle(t, s0, sA, 0.5, j + 1);
     }
 
@@ -254,7 +373,8 @@ final class Placement {
         int i0 = t.indexAt(s0), i1 = t.indexAt(s1);
         double chord = Math.hypot(t.x[i1] - t.x[i0], t.y[i1] - t.y[i0]);
         double[] f = t.farthestFromChord(i0, i1, i0, i1);
-        double shown = i1 - i0 > 2 ? evidence(f[1], 0.1 * chord, 0.03 * chord) : 0;
+        boolean cut = j < 12 ? plan.alongBody[(j - 5) / 4] : plan.legs; // the path along a cut bends where the cut does
+        double shown = i1 - i0 > 2 && !cut ? evidence(f[1], 0.1 * chord, 0.03 * chord) : 0;
         double[] bend = t.pointAt(f[2]), prop = t.pointAt(s0 + ratio * (s1 - s0));
         set(j, new double[]{shown * bend[0] + (1 - shown) * prop[0], shown * bend[1] + (1 - shown) * prop[1]});
         confidence[j] = shown * clamp(0.5 + f[1] / (0.2 * chord)) + (1 - shown) * 0.45;
@@ -273,66 +393,6 @@ final class Placement {
         }
         double want = p[1] - up + r;
         return want < p[1] ? new double[]{p[0], want} : p;
-    }
-
-    /**
-     * A hand's or foot's tip: its outline point farthest from the wrist or ankle. The cells near the
-     * path's end within one cell of the largest distance are averaged (on a round end the single
-     * farthest cell slides along the curve with every pixel of anti-aliasing), then the point is
-     * carried half a cell out to the outline.
-     */
-    private double[] farthestFrom(double[] from, Trace t, double sT) {
-        double[] end = t.pointAt(sT);
-        double rEnd = 0;
-        for (int i = t.indexAt(sT - 0.1 * height); i < t.size(); i++) {
-            rEnd = Math.max(rEnd, t.r[i]);
-        }
-        double radius = 2 * rEnd + 2;
-        // the cells of this hand or foot: connected to the path's end within a disc around it
-        int start = t.cells[t.size() - 1];
-        java.util.ArrayDeque<Integer> queue = new java.util.ArrayDeque<>();
-        java.util.HashSet<Integer> seen = new java.util.HashSet<>();
-        queue.add(start);
-        seen.add(start);
-        double max = -1;
-        java.util.List<Integer> cells = new java.util.ArrayList<>();
-        double ux = end[0] - from[0], uy = end[1] - from[1], ul = Math.max(1e-9, Math.hypot(ux, uy));
-        while (!queue.isEmpty()) {
-            int c = queue.poll();
-            int cx = c % m.w, cy = c / m.w;
-            double vx = cx + 0.5 - from[0], vy = cy + 0.5 - from[1], vl = Math.hypot(vx, vy);
-            if (vx * ux + vy * uy >= 0.5 * vl * ul) { // ahead of the wrist or ankle, within 60 degrees of the path's end
-                cells.add(c);
-                max = Math.max(max, vl);
-            }
-            for (int dy = -1; dy <= 1; dy++) {
-                for (int dx = -1; dx <= 1; dx++) {
-                    int x = cx + dx, y = cy + dy;
-                    if (x < 0 || y < 0 || x >= m.w || y >= m.h || !m.in[y * m.w + x]
-                            || Math.hypot(x + 0.5 - end[0], y + 0.5 - end[1]) > radius) {
-                        continue;
-                    }
-                    if (seen.add(y * m.w + x)) {
-                        queue.add(y * m.w + x);
-                    }
-                }
-            }
-        }
-        double sx = 0, sy = 0, n = 0;
-        if (cells.isEmpty()) {
-            return end;
-        }
-        for (int c : cells) {
-            double x = c % m.w + 0.5, y = c / m.w + 0.5;
-            double wt = 1 - (max - Math.hypot(x - from[0], y - from[1])) / 1.5; // fading out, so no cell jumps in or out
-            if (wt > 0) {
-                sx += wt * x;
-                sy += wt * y;
-                n += wt;
-            }
-        }
-        double px = sx / n, py = sy / n, dx = px - from[0], dy = py - from[1], len = Math.max(1e-9, Math.hypot(dx, dy));
-        return new double[]{px + 0.5 * dx / len, py + 0.5 * dy / len};
     }
 
     private boolean[] torso(double rOpen, int seed) {
@@ -391,6 +451,13 @@ final class Placement {
     private void set(int j, double[] p) {
         joints[2 * j] = p[0];
         joints[2 * j + 1] = p[1];
+    }
+
+    /** Caps the confidences of the joints from {@code j} on. */
+    private void cap(int j, double... most) {
+        for (int k = 0; k < most.length; k++) {
+            confidence[j + k] = Math.min(confidence[j + k], most[k]);
+        }
     }
 
     private static double[] mid(double[] a, double[] b) {

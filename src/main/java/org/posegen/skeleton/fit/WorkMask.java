@@ -61,6 +61,19 @@ final class WorkMask {
         return new WorkMask(w, h, f, c, scale, originX, originY, notes);
     }
 
+    /** The same mask with the given cells made background (coverage 0): a cut the picture does not show. */
+    WorkMask cut(boolean[] removed) {
+        boolean[] f = in.clone();
+        float[] c = coverage.clone();
+        for (int i = 0; i < f.length; i++) {
+            if (removed[i]) {
+                f[i] = false;
+                c[i] = 0;
+            }
+        }
+        return new WorkMask(w, h, f, c, scale, originX, originY, notes);
+    }
+
     /** Picture x of a cell-space x (cell centres at i + 0.5). */
     double pictureX(double cellX) {
         return originX + cellX * scale;
@@ -301,7 +314,11 @@ final class WorkMask {
         }
     }
 
-    /** Fills enclosed background areas smaller than {@code maxArea} cells (specks, not the gap of an arm on the hip). */
+    /**
+     * Fills enclosed background areas smaller than {@code maxArea} cells that are also compact (specks),
+     * but keeps the gap of an arm on the hip, however thin: a hole at least twice the side of
+     * {@code maxArea} long.
+     */
     private static void fillSmallHoles(boolean[] in, int w, int h, double maxArea) {
         boolean[] out = new boolean[in.length];
         for (int i = 0; i < in.length; i++) {
@@ -311,7 +328,8 @@ final class WorkMask {
         for (int id = 1; id <= c.count(); id++) {
             int[] b = c.box;
             boolean border = b[4 * id] == 0 || b[4 * id + 1] == 0 || b[4 * id + 2] == w - 1 || b[4 * id + 3] == h - 1;
-            if (!border && c.area[id] < maxArea) {
+            double extent = Math.max(b[4 * id + 2] - b[4 * id], b[4 * id + 3] - b[4 * id + 1]) + 1;
+            if (!border && c.area[id] < maxArea && extent < 2 * Math.sqrt(maxArea)) {
                 for (int i = 0; i < in.length; i++) {
                     if (c.label[i] == id) {
                         in[i] = true;

@@ -35,7 +35,8 @@ final class FitCases {
         List<Case> r = new ArrayList<>();
         r.add(new Case("default character", "shipped", PictureIO.read(Path.of("assets/character.png")),
                 Biped.joints(RigIO.read(RESOURCES.resolve("character.truth.rig.json")))));
-        for (String[] art : new String[][]{{"kid", "kid (clip art)"}, {"pictogram-man", "pictogram man (clip art)"}}) {
+        for (String[] art : new String[][]{{"kid", "kid (clip art)"}, {"pictogram-man", "pictogram man (clip art)"},
+                {"doctor", "doctor, arms touching the coat (clip art)"}, {"police", "police officer, hands on hips (clip art)"}}) {
             r.add(new Case(art[1], "drawn by others, fitted by hand", PictureIO.read(RESOURCES.resolve(art[0] + ".png")),
                     Biped.joints(RigIO.read(RESOURCES.resolve(art[0] + ".truth.rig.json")))));
         }
@@ -123,6 +124,13 @@ final class FitCases {
         tall.kneeBend = 6;
         tall.trousers = new Color(20, 20, 20);
         r.add(tall);
+        SyntheticFigure along = new SyntheticFigure("arms along the body, legs touching", 400, 760, 700);
+        along.armDown = 90;
+        along.legSpread = 0;
+        along.hipInset = 1.85;
+        along.outline = 2;
+        along.shirt = new Color(60, 90, 170);
+        r.add(along);
         return r;
     }
 }

@@ -1,0 +1,77 @@
+package org.posegen.skeleton.fit;
+
+/**
+ * What the silhouette shows of the body along medial paths ({@link Trace}), in cell coordinates of
+ * one {@link WorkMask}: the top of the gap between the legs, a neck below the head, whether a limb
+ * ends at a cut that opened a loop. Static, allocation-free.
+ */
+final class BodyShape {
+    private BodyShape() {
+    }
+
+    /** The top of the gap between the legs (the first row, going down, with background between the two leg paths), or NaN. */
+    static double crotch(WorkMask m, Trace a, Trace b) {
+        int top = (int) Math.floor(Math.min(a.y[0], b.y[0]));
+        int bottom = (int) Math.floor(Math.min(a.y[a.size() - 1], b.y[b.size() - 1]));
+        for (int y = Math.max(0, top); y <= bottom && y < m.h; y++) {
+            double[] pa = pointAtHeight(a, y + 0.5), pb = pointAtHeight(b, y + 0.5);
+            if (pa == null || pb == null) {
+                continue;
+            }
+            int x0 = (int) Math.floor(Math.min(pa[0], pb[0])) + 1, x1 = (int) Math.floor(Math.max(pa[0], pb[0])) - 1;
+            for (int x = Math.max(0, x0); x <= x1 && x < m.w; x++) {
+                if (!m.in[y * m.w + x]) {
+                    return y;
+                }
+            }
+        }
+        return Double.NaN;
+    }
+
+    /** The first point of the trace at height {@code y} (the trace going down), or null. */
+    static double[] pointAtHeight(Trace t, double y) {
+        for (int i = 1; i < t.size(); i++) {
+            if ((t.y[i - 1] - y) * (t.y[i] - y) <= 0 && t.y[i] != t.y[i - 1]) {
+                double f = (y - t.y[i - 1]) / (t.y[i] - t.y[i - 1]);
+                return new double[]{t.x[i - 1] + f * (t.x[i] - t.x[i - 1]), y};
+            }
+        }
+        return null;
+    }
+
+    /** The middle of the gap between the legs' paths on the crotch's row. */
+    static double gapMiddle(WorkMask m, Trace a, Trace b, double crotch) {
+        double[] pa = pointAtHeight(a, crotch + 0.5), pb = pointAtHeight(b, crotch + 0.5);
+        return pa == null || pb == null ? m.w / 2.0 : (pa[0] + pb[0]) / 2;
+    }
+
+    /** A narrowing of the spine path below its widest point near the top, narrower still than the body below. */
+    static boolean showsNeck(Trace t, double height) {
+        int iHead = 0;
+        for (int i = 0; i < t.size() && t.s[i] <= 0.25 * height; i++) {
+            iHead = t.r[i] > t.r[iHead] ? i : iHead;
+        }
+        int iNeck = iHead;
+        for (int i = iHead; i < t.size() && t.s[i] <= 0.45 * height; i++) {
+            iNeck = t.r[i] < t.r[iNeck] ? i : iNeck;
+        }
+        double body = 0;
+        for (int i = iNeck; i < t.size(); i++) {
+            body = Math.max(body, t.r[i]);
+        }
+        return t.r[iNeck] <= 0.75 * t.r[iHead] && t.r[iNeck] <= 0.6 * body;
+    }
+
+    /** True when the trace ends within four cells of a cut that opened a loop (an arm whose hand is on the hip). */
+    static boolean nearLoopCut(WorkMask m, Trace t, boolean[] loops) {
+        int end = t.cells[t.size() - 1], ex = end % m.w, ey = end / m.w;
+        for (int y = Math.max(0, ey - 4); y <= Math.min(m.h - 1, ey + 4); y++) {
+            for (int x = Math.max(0, ex - 4); x <= Math.min(m.w - 1, ex + 4); x++) {
+                if (loops[y * m.w + x]) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+}
