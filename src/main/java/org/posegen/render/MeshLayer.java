@@ -10,7 +10,9 @@ import java.awt.image.BufferedImage;
  * picture texture (its own, or {@linkplain #shareTextureOf shared} with another layer), a draw
  * order and an opacity. The scene draws its layers' pictures lowest {@link #drawOrder()} first
  * (behind), layers of equal order in the order they were added; the {@link SceneRenderer#mainLayer()
- * main layer} (order 0) is the character, and also carries the vertex colour overlay and the wireframe.
+ * main layer} (order 0) is the character, and also carries the style's vertex colour overlay and
+ * wireframe; another layer can carry its own ({@link #vertexColors}, {@link #wireframe}), e.g. each
+ * body part its weights and its mesh.
  *
  * <p>Uses: one layer per body part, each with its own picture; "onion skin" copies of the
  * character at other frames, which share the main layer's texture, have their own positions, an
@@ -29,6 +31,8 @@ public final class MeshLayer {
     private float opacity = 1f;
     private final float[] tint = new float[4]; // r g b amount, 0..1
     private boolean visible = true;
+    private float[] vertexColors;
+    private boolean wireframe;
     private boolean disposed;
 
     MeshLayer(GL gl, int drawOrder) {
@@ -163,6 +167,40 @@ public final class MeshLayer {
         requireLive();
         this.visible = show;
         return this;
+    }
+
+    /**
+     * Colours drawn over this layer's own picture, before the layers in front of it cover it (a
+     * heat map of the layer's weights): r g b a per vertex, 0..1, straight alpha, exactly {@code 4 *
+     * vertexCount()} floats when drawn; read at every draw (the live array); null (the default)
+     * for none. Drawn while the layer is {@link #visible}. The main layer's overlay comes from the
+     * style ({@link RenderStyle#vertexColors}) instead and this is ignored for it.
+     */
+    public MeshLayer vertexColors(float[] rgba) {
+        requireLive();
+        this.vertexColors = rgba;
+        return this;
+    }
+
+    /** The layer's own vertex colours, or null. */
+    public float[] vertexColors() {
+        return vertexColors;
+    }
+
+    /**
+     * Whether this layer's mesh edges are drawn, in the style's {@link RenderStyle#wireframeColor()},
+     * over every layer's picture (with the main layer's wireframe); default false. Drawn while the
+     * layer is {@link #visible}. The main layer's follows the style's {@link RenderStyle#showWireframe()}.
+     */
+    public MeshLayer wireframe(boolean show) {
+        requireLive();
+        this.wireframe = show;
+        return this;
+    }
+
+    /** Whether the layer's own wireframe is drawn. */
+    public boolean wireframe() {
+        return wireframe;
     }
 
     /** The GL buffers of this layer's mesh, for the scene's draw. */

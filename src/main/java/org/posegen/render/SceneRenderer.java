@@ -230,8 +230,9 @@ public final class SceneRenderer {
 
     /**
      * Clears the current viewport's framebuffer to the style's background and draws, in this
-     * order: the layers' pictures (lowest draw order first), the vertex colour overlay, the
-     * wireframe, the bones (the selected one last), the control points, the brush circle. The
+     * order: the layers' pictures (lowest draw order first), each followed by its own vertex colours,
+     * the style's vertex colour overlay and wireframe of the main layer, the other layers' own
+     * wireframes, the bones (the selected one last), the control points, the brush circle. The
      * rectangle {@code view} of the picture (in picture pixels) fills the current viewport, its
      * top-left corner at the viewport's top-left; sizes in output pixels (bone minimum width,
      * control point squares) are measured against the viewport.
@@ -249,9 +250,11 @@ public final class SceneRenderer {
         MeshBuffers mainMesh = main.buffers();
         int vertexCount = mainMesh.vertexCount();
         float[] vertexColors = style.vertexColors();
-        if (vertexColors != null && vertexCount > 0 && vertexColors.length != 4 * vertexCount) {
-            throw new IllegalArgumentException("vertex colours have " + vertexColors.length + " floats, needs "
-                    + 4 * vertexCount + " (r g b a for each of " + vertexCount + " vertices)");
+        checkColors(vertexColors, vertexCount, "vertex colours");
+        for (int i = 0; i < layerCount; i++) {
+            if (layers[i] != main) {
+                checkColors(layers[i].vertexColors(), layers[i].vertexCount(), "a layer's vertex colours");
+            }
         }
         GL3 gl3 = gl.getGL3();
         int previousVao = GlBuffers.boundVertexArray(gl3, scratch);
@@ -272,47 +275,77 @@ public final class SceneRenderer {
         gl3.glBlendEquation(GL.GL_FUNC_ADD);
         gl3.glBlendFunc(GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA);
 
-        if (style.showPicture()) {
-            drawPictures(gl3, style.pictureOpacity());
-        }
-
         colorProgram.use(gl3);
         gl3.glUniformMatrix4fv(colorProjectionLocation, 1, false, projection, 0);
+        drawLayers(gl3, style.showPicture(), style.pictureOpacity());
+
+        colorProgram.use(gl3);
         if (vertexColors != null && mainMesh.hasTriangles()) {
             mainMesh.drawColored(gl3, vertexColors);
         }
         if (style.showWireframe() && mainMesh.hasEdges()) {
             mainMesh.drawEdges(gl3, style.wireframeColor());
         }
+        for (int i = 0; i < layerCount; i++) {
+            MeshLayer layer = drawOrder[i];
+            if (layer != main && layer.wireframe() && layer.visible() && layer.buffers().hasEdges()) {
+                layer.buffers().drawEdges(gl3, style.wireframeColor());
+            }
+        }
         overlayBuffer.draw(gl3, overlay);
         gl3.glBindVertexArray(previousVao);
         gl3.glUseProgram(0);
     }
 
-    /** Every visible layer with a picture and triangles, lowest draw order first, at its opacity. */
-    private void drawPictures(GL3 gl3, float styleOpacity) {
+    /**
+     * Every visible layer with triangles, lowest draw order first: its picture at its opacity (when
+     * {@code pictures} and it has one), then its own vertex colours (not the main layer's). Leaves
+     * either program in use.
+     */
+    private void drawLayers(GL3 gl3, boolean pictures, float styleOpacity) {
         sortLayers();
-        boolean programInUse = false;
+        boolean pictureInUse = false;
+        boolean projectionSet = false;
         for (int i = 0; i < layerCount; i++) {
             MeshLayer layer = drawOrder[i];
             float opacity = styleOpacity * layer.opacity();
-            if (!layer.visible() || !layer.texture().hasPicture() || !layer.buffers().hasTriangles()
-                    || !(opacity > 0f)) {
+            if (!layer.visible() || !layer.buffers().hasTriangles()) {
                 continue;
             }
-            if (!programInUse) {
-                pictureProgram.use(gl3);
-                gl3.glUniformMatrix4fv(pictureProjectionLocation, 1, false, projection, 0);
-                programInUse = true;
+            if (pictures && layer.texture().hasPicture() && opacity > 0f) {
+                if (!pictureInUse) {
+                    pictureProgram.use(gl3);
+                    pictureInUse = true;
+                    if (!projectionSet) {
+                        gl3.glUniformMatrix4fv(pictureProjectionLocation, 1, false, projection, 0);
+                        projectionSet = true;
+                    }
+                }
+                gl3.glUniform1f(pictureOpacityLocation, opacity);
+                float[] t = layer.tintRgba();
+                gl3.glUniform4f(pictureTintLocation, t[0], t[1], t[2], t[3]);
+                layer.texture().bind(gl3);
+                layer.buffers().drawTriangles(gl3);
             }
-            gl3.glUniform1f(pictureOpacityLocation, opacity);
-            float[] t = layer.tintRgba();
-            gl3.glUniform4f(pictureTintLocation, t[0], t[1], t[2], t[3]);
-            layer.texture().bind(gl3);
-            layer.buffers().drawTriangles(gl3);
+            float[] colors = layer.vertexColors();
+            if (layer != main && colors != null) {
+                if (pictureInUse) {
+                    gl3.glBindTexture(GL.GL_TEXTURE_2D, 0);
+                    colorProgram.use(gl3);
+                    pictureInUse = false;
+                }
+                layer.buffers().drawColored(gl3, colors);
+            }
         }
-        if (programInUse) {
+        if (pictureInUse) {
             gl3.glBindTexture(GL.GL_TEXTURE_2D, 0);
+        }
+    }
+
+    private static void checkColors(float[] rgba, int vertexCount, String what) {
+        if (rgba != null && vertexCount > 0 && rgba.length != 4 * vertexCount) {
+            throw new IllegalArgumentException(what + " have " + rgba.length + " floats, needs "
+                    + 4 * vertexCount + " (r g b a for each of " + vertexCount + " vertices)");
         }
     }
 

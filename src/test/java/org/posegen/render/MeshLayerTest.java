@@ -1,7 +1,5 @@
 package org.posegen.render;
 
-import com.jogamp.common.nio.Buffers;
-import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL3;
 import com.jogamp.opengl.GLContext;
 import com.jogamp.opengl.GLDrawableFactory;
@@ -14,7 +12,7 @@ import org.posegen.mesh.CanvasMesh;
 import org.posegen.testutil.GlTestSupport;
 
 import java.awt.image.BufferedImage;
-import java.nio.ByteBuffer;
+import java.util.Arrays;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -22,7 +20,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.posegen.render.TestPictures.assertColor;
 
-/** Several textured layers in one scene: own textures, draw order, opacity, shared textures, removal. */
+/** Several textured layers in one scene: own textures, draw order, opacity, shared textures, removal, a layer's own colours and wireframe. */
 class MeshLayerTest {
     private GLOffscreenAutoDrawable drawable;
     private GL3 gl;
@@ -167,23 +165,57 @@ class MeshLayerTest {
     }
 
     /** The current framebuffer as straight-alpha ARGB, top row first. */
-    private int[] read(int w, int h) {
-        ByteBuffer buf = Buffers.newDirectByteBuffer(w * h * 4);
-        gl.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1);
-        gl.glReadPixels(0, 0, w, h, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, buf);
-        gl.glPixelStorei(GL.GL_PACK_ALIGNMENT, 4);
-        int[] argb = new int[w * h];
-        for (int y = 0; y < h; y++) {
-            for (int x = 0; x < w; x++) {
-                int i = ((h - 1 - y) * w + x) * 4;
-                int a = buf.get(i + 3) & 0xFF;
-                if (a > 0) {
-                    argb[y * w + x] = a << 24 | OffscreenRenderer.unpremultiply(buf.get(i) & 0xFF, a) << 16
-                            | OffscreenRenderer.unpremultiply(buf.get(i + 1) & 0xFF, a) << 8
-                            | OffscreenRenderer.unpremultiply(buf.get(i + 2) & 0xFF, a);
-                }
+    @Test
+    void aLayersColoursLieOverItsPictureAndUnderTheLayersInFront() {
+        CanvasMesh whole = CanvasBuilder.build(40, 20, 10, null);
+        SceneRenderer scene = new SceneRenderer();
+        scene.init(gl);
+        scene.mainLayer().visible(false);
+        MeshLayer back = scene.addLayer(gl).drawOrder(1);
+        back.setMesh(gl, whole);
+        back.setPicture(gl, TestPictures.flat(40, 20, 0xFF0000FF));
+        float[] red = new float[4 * whole.vertexCount()];
+        for (int v = 0; v < whole.vertexCount(); v++) {
+            red[4 * v] = 1;
+            red[4 * v + 3] = 0.5f;
+        }
+        back.vertexColors(red);
+        MeshLayer front = scene.addLayer(gl).drawOrder(2);
+        front.setMesh(gl, whole);
+        float[] left = whole.restPositions().clone();
+        for (int i = 0; i < left.length; i += 2) {
+            left[i] *= 0.5f; // covers x 0..20 only
+        }
+        front.updatePositions(gl, left);
+        front.setPicture(gl, TestPictures.flat(40, 20, 0xFF00FF00));
+
+        scene.draw(gl, 0, 0, 40, 20, new RenderStyle());
+        int[] px = read(40, 20);
+        assertColor(0xFF00FF00, px[10 * 40 + 5], 0, "the front layer covers the back layer's colours");
+        assertColor(0xFF800080, px[10 * 40 + 35], 2, "half red over the back layer's blue");
+
+        back.vertexColors(null);
+        front.wireframe(true);
+        scene.draw(gl, 0, 0, 40, 20, new RenderStyle().wireframeColor(0xFFFFFFFF));
+        px = read(40, 20);
+        assertColor(0xFF0000FF, px[10 * 40 + 35], 0, "no colours: the picture");
+        assertTrue(Arrays.stream(px, 0, 40 * 20).anyMatch(c -> (c & 0xFFFFFF) == 0xFFFFFF), "the front layer's edges drawn in white");
+        int whiteRight = 0;
+        for (int y = 0; y < 20; y++) {
+            for (int x = 22; x < 40; x++) {
+                whiteRight += (px[y * 40 + x] & 0xFFFFFF) == 0xFFFFFF ? 1 : 0;
             }
         }
-        return argb;
+        assertTrue(whiteRight == 0, "only the front layer's (on x 0..20): " + whiteRight + " white pixels right of it");
+
+        back.vertexColors(new float[3]);
+        assertThrows(IllegalArgumentException.class, () -> scene.draw(gl, 0, 0, 40, 20, new RenderStyle()),
+                "colours must fit the layer's mesh");
+        GlSupport.checkError(gl, "after drawing layer overlays");
+        scene.dispose(gl);
+    }
+
+    private int[] read(int w, int h) {
+        return GlTestSupport.readStraightArgb(gl, w, h);
     }
 }

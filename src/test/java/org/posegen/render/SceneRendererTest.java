@@ -1,7 +1,5 @@
 package org.posegen.render;
 
-import com.jogamp.common.nio.Buffers;
-import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL3;
 import com.jogamp.opengl.GLAutoDrawable;
 import com.jogamp.opengl.GLDrawableFactory;
@@ -15,7 +13,6 @@ import org.posegen.mesh.CanvasMesh;
 import org.posegen.testutil.GlTestSupport;
 
 import java.awt.image.BufferedImage;
-import java.nio.ByteBuffer;
 import java.util.function.Consumer;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -90,24 +87,7 @@ class SceneRendererTest {
 
     /** Reads the current framebuffer as straight-alpha ARGB, top row first. */
     private static int[] read(GL3 gl, int w, int h) {
-        ByteBuffer buf = Buffers.newDirectByteBuffer(w * h * 4);
-        gl.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1);
-        gl.glReadPixels(0, 0, w, h, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, buf);
-        gl.glPixelStorei(GL.GL_PACK_ALIGNMENT, 4);
-        int[] argb = new int[w * h];
-        for (int y = 0; y < h; y++) {
-            for (int x = 0; x < w; x++) {
-                int i = ((h - 1 - y) * w + x) * 4;
-                int a = buf.get(i + 3) & 0xFF;
-                if (a > 0) {
-                    int r = OffscreenRenderer.unpremultiply(buf.get(i) & 0xFF, a);
-                    int g = OffscreenRenderer.unpremultiply(buf.get(i + 1) & 0xFF, a);
-                    int b = OffscreenRenderer.unpremultiply(buf.get(i + 2) & 0xFF, a);
-                    argb[y * w + x] = a << 24 | r << 16 | g << 8 | b;
-                }
-            }
-        }
-        return argb;
+        return org.posegen.testutil.GlTestSupport.readStraightArgb(gl, w, h);
     }
 
     @Test

@@ -1,11 +1,14 @@
 package org.posegen.editor.tools;
 
+import org.posegen.editor.BodyParts;
 import org.posegen.editor.document.Mode;
+import org.posegen.parts.PartMap;
 
 /**
  * What the two body-part tools share ({@link PartBrushTool}, {@link PartCutTool}): they work on the
  * rest picture (fit mode), within a radius in screen pixels shown as a circle, with the hand cursor,
- * and say so in their hint when the body parts are off (they then do nothing).
+ * name the part under the mouse for the status bar, and say so in their hint when the body parts are
+ * off or still being cut (they then do nothing).
  */
 abstract class PartTool extends Tool {
     /** The radius, screen pixels. */
@@ -34,6 +37,21 @@ abstract class PartTool extends Tool {
             return label() + ": cutting body parts…";
         }
         return label() + ": " + howTo();
+    }
+
+    /** The part under the mouse, by its bones' names ("Part here: lower_arm_l + hand_l"), while the parts are on. */
+    @Override
+    public final String pointerNote(ToolContext c, double x, double y) {
+        BodyParts parts = c.model().parts();
+        if (!parts.on()) {
+            return null;
+        }
+        PartMap m = parts.map();
+        int p = parts.partAt(x, y);
+        if (m == null || p < 0) {
+            return m == null ? "Part here: – (cutting…)" : "Part here: – (no picture)";
+        }
+        return "Part here: " + m.groups().name(p).replace("+", " + ");
     }
 
     /** The hint's text while the parts are on, after the label. */

@@ -41,6 +41,14 @@ public abstract class Tool {
         return 0;
     }
 
+    /**
+     * What the status bar says about the picture under the mouse with this tool, at picture point
+     * (x, y) in picture pixels (the body part there, say), or null for nothing (the default).
+     */
+    public String pointerNote(ToolContext c, double x, double y) {
+        return null;
+    }
+
     /** The cursor while dragging. */
     public CursorKind dragCursor() {
         return CursorKind.DEFAULT;

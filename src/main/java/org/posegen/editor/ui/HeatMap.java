@@ -36,8 +36,17 @@ final class HeatMap {
             java.util.Arrays.fill(heat, 0f);
             return heat;
         }
-        org.posegen.skinning.Weights w = ch.weights();
-        int b = model.selectedBone();
+        write(ch.weights(), model.selectedBone(), heat);
+        return heat;
+    }
+
+    /**
+     * Writes the heat map of {@code w} into {@code heat} (r g b a per vertex, {@code 4 *
+     * vertexCount} floats): with bone {@code b} (not -1) its weight on the ramp, else each vertex in
+     * the colour of the bone that moves it most. Used for the whole canvas and for each body part.
+     */
+    static void write(org.posegen.skinning.Weights w, int b, float[] heat) {
+        int n = w.vertexCount();
         int nb = w.boneCount();
         for (int v = 0; v < n; v++) {
             int o = 4 * v;
@@ -54,7 +63,6 @@ final class HeatMap {
                 heat[o + 3] = 0.2f + 0.45f * w.get(v, d) * (nb > 1 ? 1f : 0f);
             }
         }
-        return heat;
     }
 
     private static final float[][] RAMP_STOPS = {{0.23f, 0.30f, 0.75f}, {0.30f, 0.75f, 0.65f}, {0.96f, 0.78f, 0.20f}, {0.85f, 0.16f, 0.10f}};

@@ -21,15 +21,20 @@ import org.posegen.render.SceneRenderer;
  * What the view draws of the body parts: with parts shown (pose mode, parts on, bound) one
  * {@link MeshLayer} per part over the scene's main layer, which is hidden, each with its own mesh,
  * texture (tinted in its part's colour when the tint is on), triangle order and its part's draw rank; otherwise the main
- * layer with the picture, or the picture tinted by part. Uploads only when {@link BodyParts#revision()}
- * moved; per frame it deforms the parts and updates their positions. Also paints the cut tool's
- * stroke. GL methods on the GL thread with the context current.
+ * layer with the picture, or the picture tinted by part. With the parts shown the wireframe and the
+ * weight heat map are each part's own: its mesh, and its weights (the character's restricted to the
+ * part's bones and its joints' bands), so the user sees how each part is skinned. Uploads only when
+ * {@link BodyParts#revision()} moved; per frame it deforms the parts and updates their positions
+ * (the heat maps are made again only for new parts or another bone). Also paints the cut tool's stroke. GL methods on the GL thread with the context current.
  */
 final class PartLayerView {
     private static final Color STROKE = new Color(0xFF3B30);
     private MeshLayer[] layers = new MeshLayer[0];
     private int uploaded = -1;
     private BufferedImage mainPicture;
+    private float[][] heat;
+    private PartedCharacter heatOf;
+    private int heatBone;
 
     /** The GL objects are gone (a new context) or the picture was uploaded elsewhere: upload everything again. */
     void forget(boolean contextLost) {
@@ -40,8 +45,18 @@ final class PartLayerView {
         mainPicture = null;
     }
 
-    /** Before each draw: uploads what changed, moves the parts to the pose, shows either the parts or the main layer. */
-    void update(GL gl, SceneRenderer r, BodyParts parts, BufferedImage picture) {
+    /**
+     * Before each draw: uploads what changed, moves the parts to the pose, shows either the parts or
+     * the main layer. With the parts shown, each part carries its own wireframe and heat map (its
+     * own mesh and weights), and the caller draws neither for the main layer.
+     *
+     * @param wireframe    whether the wireframe is shown
+     * @param weights      whether the heat map is shown
+     * @param selectedBone the bone whose weights the heat map shows, or -1 (each vertex's dominant bone)
+     * @return whether the parts are drawn instead of the main layer
+     */
+    boolean update(GL gl, SceneRenderer r, BodyParts parts, BufferedImage picture, boolean wireframe, boolean weights,
+                   int selectedBone) {
         PartedCharacter pc = parts.shown();
         BufferedImage main = parts.tintedPicture();
         if (parts.revision() != uploaded) {
@@ -69,12 +84,29 @@ final class PartLayerView {
         }
         if (pc != null) {
             parts.deformShown();
+            float[][] heat = weights ? heat(pc, selectedBone) : null;
             for (int p = 0; p < layers.length; p++) {
                 layers[p].updatePositions(gl, pc.positions(p));
                 layers[p].tint(PartMapImage.colour(p), parts.tinted() ? (float) PartMapImage.TINT : 0f);
+                layers[p].vertexColors(heat == null ? null : heat[p]).wireframe(wireframe);
             }
         }
         r.mainLayer().visible(pc == null);
+        return pc != null;
+    }
+
+    /** Each part's heat map of its own weights, recomputed when the parts or the bone changed. */
+    private float[][] heat(PartedCharacter pc, int bone) {
+        if (pc != heatOf || bone != heatBone) {
+            heat = new float[pc.partCount()][];
+            for (int p = 0; p < heat.length; p++) {
+                heat[p] = new float[4 * pc.mesh(p).vertexCount()];
+                HeatMap.write(pc.weights(p), bone, heat[p]);
+            }
+            heatOf = pc;
+            heatBone = bone;
+        }
+        return heat;
     }
 
     /** Paints the cut tool's stroke over the view while it is drawn. */

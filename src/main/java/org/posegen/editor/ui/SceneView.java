@@ -341,7 +341,8 @@ public final class SceneView implements ToolContext, SessionListener {
                     uploadedOrder = null;
                 }
                 renderer.updatePositions(gl, model.positions());
-                partView.update(gl, renderer, model.parts(), model.picture());
+                boolean parts = partView.update(gl, renderer, model.parts(), model.picture(), showWireframe, showWeights,
+                        model.selectedBone()); // the parts drawn carry their own wireframe and heat map
                 int[] order = model.binding().triangleOrder();
                 if (order != uploadedOrder) {
                     renderer.setTriangleOrder(gl, order);
@@ -353,9 +354,9 @@ public final class SceneView implements ToolContext, SessionListener {
                         .boneSegments(model.display().segments())
                         .selectedBone(model.selectedBone())
                         .controlPoints(model.controlPoints()).controlPointColors(model.display().controlPointColors())
-                        .showWireframe(showWireframe).pictureOpacity(fit ? 0.85f : 1f);
+                        .showWireframe(showWireframe && !parts).pictureOpacity(fit ? 0.85f : 1f);
                 updateBrushCircle();
-                if (showWeights) {
+                if (showWeights && !parts) {
                     float[] heat = heatMap.update(model); // allocates only when the mesh changed size
                     style.vertexColors(heat.length == 4 * model.mesh().vertexCount() ? heat : null);
                 } else {
@@ -436,7 +437,7 @@ public final class SceneView implements ToolContext, SessionListener {
         @Override
         public void mouseExited(MouseEvent e) {
             pointerInside = false;
-            if (tool instanceof org.posegen.editor.tools.WeightBrushTool) {
+            if (tool.brushRadiusPx() > 0) { // the brush circle and the status bar's note follow the mouse
                 SceneView.this.repaint();
             }
         }
@@ -446,7 +447,7 @@ public final class SceneView implements ToolContext, SessionListener {
             pointerInside = true;
             pointerX = e.getX();
             pointerY = e.getY();
-            if (tool instanceof org.posegen.editor.tools.WeightBrushTool) {
+            if (tool.brushRadiusPx() > 0) { // the brush circle and the status bar's note follow the mouse
                 SceneView.this.repaint();
             }
         }

@@ -23,7 +23,8 @@ import org.posegen.editor.tools.WeightBrushTool;
 /**
  * The status bar: the active tool's hint (or the last message, or the model's notice, see {@link
  * EditorSession#takeNotice()}), the selected bone and its angle, with the weight brush its weight
- * under the mouse, the binding indicator, the zoom and the frame time.
+ * under the mouse (with the part tools the body part there), the binding or body-part cutting
+ * indicator, the zoom and the frame time.
  */
 final class StatusBar extends JPanel {
     private final EditorSession model;
@@ -160,16 +161,19 @@ final class StatusBar extends JPanel {
         refreshFrameTime();
     }
 
-    /** With the weight brush: the selected bone's weight under the mouse. */
+    /** With the weight brush the selected bone's weight under the mouse; with another tool its note there (the part tools: the part). */
     private void refreshWeight(int b) {
         boolean show = view.tool() instanceof WeightBrushTool && b >= 0 && view.pointerInside();
+        String note = view.pointerInside() ? view.tool().pointerNote(view, view.pointerPictureX(), view.pointerPictureY()) : null;
         if (show) {
             double w = model.binding().weightAt(view.pointerPictureX(), view.pointerPictureY(), b);
             weight.setText(Double.isNaN(w) ? (model.isBound() ? "Weight here: – (no picture)" : "Weight here: – (not bound)")
                     : String.format(Locale.ROOT, "Weight here: %.2f", w));
+        } else if (note != null) {
+            weight.setText(note);
         }
-        weight.setVisible(show);
-        weightSeparator.setVisible(show);
+        weight.setVisible(show || note != null);
+        weightSeparator.setVisible(show || note != null);
     }
 
     private void refreshFrameTime() {
