@@ -50,6 +50,7 @@ public final class BodyParts implements AutoCloseable {
     private short[] mapLabels;
     private PartedCharacter parted;
     private Inputs partedFor;
+    private Inputs current;
     private Inputs requested;
     private Inputs failedFor;
     private String failure;
@@ -125,10 +126,14 @@ public final class BodyParts implements AutoCloseable {
 
     // ------------------------------------------------------------------ cutting in the background
 
-    /** The inputs as they are now. */
+    /** The inputs as they are now (made again only when they changed: the view asks every frame). */
     private Inputs now() {
         Document d = doc();
-        return new Inputs(d.partKey(), d.settings().effectiveSigma(d.mesh()), revision, session.character());
+        RiggedCharacter c = session.character();
+        if (current == null || current.revision() != revision || current.character() != c) {
+            current = new Inputs(d.partKey(), d.settings().effectiveSigma(d.mesh()), revision, c);
+        }
+        return current;
     }
 
     /**
@@ -282,8 +287,9 @@ public final class BodyParts implements AutoCloseable {
     }
 
     /**
-     * The rest picture tinted by part (during a brush stroke, by the stroke's labels) when the parts
-     * are on, tinted and not {@link #shown()} cut, else null (the plain picture, also while the map is made).
+     * The rest picture tinted by part, the lines between parts in white (during a brush stroke, by
+     * the stroke's labels) when the parts are on, tinted and not {@link #shown()} cut, else null
+     * (the plain picture, also while the map is made).
      */
     public BufferedImage tintedPicture() {
         if (!doc().partsOn() || !tinted || shown() != null) {
@@ -295,7 +301,10 @@ public final class BodyParts implements AutoCloseable {
         }
         if (tintedPicture == null) {
             BufferedImage p = doc().picture();
-            tintedPicture = image(PartMapImage.tint(pixels(p), work != null ? work : m.labels(), 0), p);
+            short[] labels = work != null ? work : m.labels();
+            int[] tinted = PartMapImage.tint(pixels(p), labels, 0);
+            outline(tinted, labels, p.getWidth(), p.getHeight());
+            tintedPicture = image(tinted, p);
         }
         return tintedPicture;
     }
@@ -412,6 +421,25 @@ public final class BodyParts implements AutoCloseable {
     @Override
     public void close() {
         cutter.close();
+    }
+
+    /**
+     * Draws the lines between two parts in white (each pixel whose right or lower neighbour is in
+     * another part, alpha kept), so where two parts meet is legible whatever their colours (the
+     * torso's red tint barely shows on a red shirt).
+     */
+    private static void outline(int[] argb, short[] labels, int w, int h) {
+        for (int y = 0; y < h; y++) {
+            for (int x = 0; x < w; x++) {
+                int i = y * w + x;
+                short l = labels[i];
+                boolean edge = l >= 0 && (x + 1 < w && labels[i + 1] >= 0 && labels[i + 1] != l
+                        || y + 1 < h && labels[i + w] >= 0 && labels[i + w] != l);
+                if (edge) {
+                    argb[i] |= 0x00FFFFFF;
+                }
+            }
+        }
     }
 
     private static int[] pixels(BufferedImage img) {

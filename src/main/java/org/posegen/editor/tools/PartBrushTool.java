@@ -15,13 +15,6 @@ public final class PartBrushTool extends PartTool {
         super(14);
     }
 
-    public void setRadiusPx(double r) {
-        if (!(r > 0) || Double.isInfinite(r)) {
-            throw new IllegalArgumentException("brush radius must be positive, got " + r);
-        }
-        radiusPx = r;
-    }
-
     @Override
     public String id() {
         return "part-brush";

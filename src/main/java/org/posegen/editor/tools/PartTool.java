@@ -10,7 +10,10 @@ import org.posegen.parts.PartMap;
  * name the part under the mouse for the status bar, and say so in their hint when the body parts are
  * off or still being cut (they then do nothing).
  */
-abstract class PartTool extends Tool {
+public abstract class PartTool extends Tool {
+    /** The smallest and largest radius, screen pixels. */
+    public static final double MIN_RADIUS_PX = 2, MAX_RADIUS_PX = 200;
+
     /** The radius, screen pixels. */
     protected double radiusPx;
 
@@ -21,6 +24,14 @@ abstract class PartTool extends Tool {
     @Override
     public final double brushRadiusPx() {
         return radiusPx;
+    }
+
+    /** Sets the radius in screen pixels, kept within {@link #MIN_RADIUS_PX} .. {@link #MAX_RADIUS_PX}. */
+    public final void setRadiusPx(double r) {
+        if (!(r > 0) || Double.isInfinite(r)) {
+            throw new IllegalArgumentException("brush radius must be positive, got " + r);
+        }
+        radiusPx = Math.max(MIN_RADIUS_PX, Math.min(MAX_RADIUS_PX, r));
     }
 
     @Override

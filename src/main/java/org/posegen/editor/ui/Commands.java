@@ -15,6 +15,7 @@ import org.posegen.editor.tools.IkTool;
 import org.posegen.editor.tools.MoveTool;
 import org.posegen.editor.tools.PartBrushTool;
 import org.posegen.editor.tools.PartCutTool;
+import org.posegen.editor.tools.PartTool;
 import org.posegen.editor.tools.RotateTool;
 import org.posegen.editor.tools.Tool;
 import org.posegen.editor.tools.WeightBrushTool;
@@ -160,6 +161,17 @@ final class Commands {
             model.parts().setTinted(true); // the part tools need to see the parts
         }
         toolListeners.forEach(Runnable::run);
+    }
+
+    /** Makes the active part tool's circle larger or smaller by {@code factor} (the keys ] and [). */
+    void scalePartTool(double factor) {
+        if (view.tool() instanceof PartTool t) {
+            t.setRadiusPx(t.brushRadiusPx() * factor);
+            view.repaint();
+            status(t.hint(view));
+        } else {
+            status("[ and ] size the part brush and the cut tool (the weight brush's radius is in the bone panel)");
+        }
     }
 
     /** The rotate tool used last (posing goes back to it). */

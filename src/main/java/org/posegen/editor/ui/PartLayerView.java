@@ -28,9 +28,12 @@ import org.posegen.render.SceneRenderer;
  * (the heat maps are made again only for new parts or another bone). Also paints the cut tool's stroke. GL methods on the GL thread with the context current.
  */
 final class PartLayerView {
-    private static final Color STROKE = new Color(0xFF3B30);
+    /** The cut stroke: white over a dark edge, legible on any part's tint (a red line vanished on the red torso). */
+    private static final Color STROKE = Color.WHITE;
+    private static final Color STROKE_EDGE = new Color(0, 0, 0, 170);
     private MeshLayer[] layers = new MeshLayer[0];
     private int uploaded = -1;
+    private PartedCharacter uploadedParts;
     private BufferedImage mainPicture;
     private float[][] heat;
     private PartedCharacter heatOf;
@@ -42,6 +45,7 @@ final class PartLayerView {
             layers = new MeshLayer[0];
         }
         uploaded = -1;
+        uploadedParts = null;
         mainPicture = null;
     }
 
@@ -59,7 +63,7 @@ final class PartLayerView {
                    int selectedBone) {
         PartedCharacter pc = parts.shown();
         BufferedImage main = parts.tintedPicture();
-        if (parts.revision() != uploaded) {
+        if (parts.revision() != uploaded || pc != uploadedParts) { // also the same parts again after fit mode showed none
             int n = pc == null ? 0 : pc.partCount();
             while (layers.length > n) {
                 r.removeLayer(gl, layers[layers.length - 1]);
@@ -81,6 +85,7 @@ final class PartLayerView {
                 mainPicture = want;
             }
             uploaded = parts.revision();
+            uploadedParts = pc;
         }
         if (pc != null) {
             parts.deformShown();
@@ -124,6 +129,9 @@ final class PartLayerView {
             path.lineTo(camera.toScreenX(s[k]), camera.toScreenY(s[k + 1]));
         }
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+        g.setColor(STROKE_EDGE);
+        g.setStroke(new BasicStroke(5f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+        g.draw(path);
         g.setColor(STROKE);
         g.setStroke(new BasicStroke(2.5f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
         g.draw(path);

@@ -2,6 +2,7 @@ package org.posegen.editor.tools;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
@@ -246,7 +247,10 @@ class ToolsTest {
         assertEquals("Part brush: cutting body parts…", brush.hint(context), "the map is made in the background");
         brush.pressed(context, at(200, 60));
         assertFalse(model.parts().brushing(), "meanwhile the brush does nothing");
+        assertEquals("Part here: – (cutting…)", brush.pointerNote(context, 200, 160));
         awaitMap();
+        assertEquals("Part here: torso", brush.pointerNote(context, 200, 160), "the status bar names the part under the mouse");
+        assertEquals("Part here: – (no picture)", brush.pointerNote(context, 5, 5));
         int head = model.parts().partAt(200, 60), torso = model.parts().partAt(200, 160);
         assertTrue(head != torso && head >= 0 && torso >= 0);
         brush.pressed(context, at(200, 60));
@@ -260,6 +264,16 @@ class ToolsTest {
         model.undo();
         assertEquals(torso, model.parts().partAt(200, 160), "one undo takes the stroke back");
         assertEquals("Undo Body parts on", model.undoName());
+    }
+
+    @Test
+    void aPartToolsRadiusStaysWithinItsBounds() {
+        PartCutTool cut = new PartCutTool();
+        cut.setRadiusPx(1000);
+        assertEquals(PartTool.MAX_RADIUS_PX, cut.brushRadiusPx());
+        cut.setRadiusPx(0.5);
+        assertEquals(PartTool.MIN_RADIUS_PX, cut.brushRadiusPx());
+        assertThrows(IllegalArgumentException.class, () -> cut.setRadiusPx(Double.NaN));
     }
 
     @Test

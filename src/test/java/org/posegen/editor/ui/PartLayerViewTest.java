@@ -89,6 +89,43 @@ class PartLayerViewTest {
         return GlTestSupport.readStraightArgb(gl, w, h);
     }
 
+    /** Regression: parts cut while fit mode showed the rest picture were not drawn back in pose mode (an empty view). */
+    @Test
+    void partsCutInFitModeAreDrawnInPoseMode() throws InterruptedException {
+        int opaqueBefore = opaque(draw(false, false, -1));
+        model.setMode(Mode.FIT);
+        int head = model.parts().map().groups().partOf(model.rig().indexOf("head"));
+        double[] neck = model.parts().map().groups().joint(head);
+        assertTrue(model.parts().cut(new float[]{(float) neck[0] - 20, (float) neck[1] + 8, (float) neck[0] + 20, (float) neck[1] + 8}, 12));
+        fitFrame();
+        long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(30);
+        while (model.parts().cutting()) { // the parts are cut again while fit mode shows the picture whole
+            assertTrue(System.nanoTime() < end, "the parts were not cut within 30 s");
+            Runnable r = queue.poll(50, TimeUnit.MILLISECONDS);
+            if (r != null) {
+                r.run();
+            }
+        }
+        fitFrame();
+        model.setMode(Mode.POSE);
+        int opaqueAfter = opaque(draw(false, false, -1));
+        assertEquals(opaqueBefore, opaqueAfter, opaqueBefore / 100.0, "the character is drawn as before the cut");
+    }
+
+    private void fitFrame() {
+        renderer.updatePositions(gl, model.positions());
+        assertFalse(view.update(gl, renderer, model.parts(), model.picture(), false, false, -1), "fit mode: the picture whole");
+        renderer.draw(gl, 0, 0, w, h, new RenderStyle());
+    }
+
+    private static int opaque(int[] px) {
+        int n = 0;
+        for (int c : px) {
+            n += (c >>> 24) > 0 ? 1 : 0;
+        }
+        return n;
+    }
+
     @Test
     void theHeatMapOfAnArmBoneIsZeroOnTheTorsoPart() {
         int arm = model.rig().indexOf("upper_arm_l");
