@@ -58,7 +58,6 @@ public final class BodyParts implements AutoCloseable {
     private short[] work; // a brush stroke's labels while it is drawn
     private int strokePart = -1;
     private BufferedImage tintedPicture;
-    private int shownRevision;
 
     BodyParts(EditorSession session, Executor editorThread) {
         this.session = session;
@@ -119,11 +118,6 @@ public final class BodyParts implements AutoCloseable {
         }
     }
 
-    /** Grows by one whenever the parted character shown or the tinted rest picture changed (the view uploads again). */
-    public int revision() {
-        return shownRevision;
-    }
-
     // ------------------------------------------------------------------ cutting in the background
 
     /** The inputs as they are now (made again only when they changed: the view asks every frame). */
@@ -182,7 +176,6 @@ public final class BodyParts implements AutoCloseable {
             if (r.parted() != null) {
                 parted = r.parted();
                 partedFor = in;
-                shownRevision++;
             }
             changed();
         }
@@ -275,10 +268,20 @@ public final class BodyParts implements AutoCloseable {
     /** Moves the parts of {@link #shown()} to the pose the session's character shows, if any. Does not allocate. */
     public void deformShown() {
         PartedCharacter pc = shown();
-        if (pc == null) {
+        if (pc != null) {
+            deform(pc);
+        }
+    }
+
+    /**
+     * Moves parts cut for this document's rig (those {@link #shown()} now or shown before, of the
+     * same rig) to the pose the session's character shows. Does nothing while unbound. Does not allocate.
+     */
+    public void deform(PartedCharacter pc) {
+        RiggedCharacter own = pc.character(), c = session.character();
+        if (c == null || own.rig().boneCount() != c.rig().boneCount()) {
             return;
         }
-        RiggedCharacter own = pc.character(), c = session.character();
         if (own.settings().blend() != c.settings().blend()) {
             own.setBlendMode(c.settings().blend());
         }
@@ -414,7 +417,6 @@ public final class BodyParts implements AutoCloseable {
 
     private void changed() {
         tintedPicture = null;
-        shownRevision++;
     }
 
     /** Stops the background cutting. */

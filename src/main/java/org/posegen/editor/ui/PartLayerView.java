@@ -20,20 +20,30 @@ import org.posegen.render.SceneRenderer;
 /**
  * What the view draws of the body parts: with parts shown (pose mode, parts on, bound) one
  * {@link MeshLayer} per part over the scene's main layer, which is hidden, each with its own mesh,
- * texture (tinted in its part's colour when the tint is on), triangle order and its part's draw rank; otherwise the main
- * layer with the picture, or the picture tinted by part. With the parts shown the wireframe and the
- * weight heat map are each part's own: its mesh, and its weights (the character's restricted to the
- * part's bones and its joints' bands), so the user sees how each part is skinned. Uploads only when
- * {@link BodyParts#revision()} moved; per frame it deforms the parts and updates their positions
- * (the heat maps are made again only for new parts or another bone). Also paints the cut tool's stroke. GL methods on the GL thread with the context current.
+ * texture (tinted in its part's colour when the tint is on), triangle order and its part's draw rank;
+ * otherwise the main layer with the picture, or the picture tinted by part. With the parts shown the
+ * wireframe and the weight heat map are each part's own: its mesh, and its weights (the character's
+ * restricted to the part's bones and its joints' bands), so the user sees how each part is skinned.
+ *
+ * <p>New parts are uploaded {@link #PARTS_PER_FRAME} parts a frame into layers of their own (a
+ * part's texture is the whole picture's size: uploading all of them at once held the editor's
+ * thread for over a second), while the parts drawn before stay on screen if they are of the same
+ * rig, else the main layer; {@link #uploading()} asks for the next frame. Fit mode hides the part
+ * layers and keeps them, so going back to pose mode uploads nothing. Per frame it deforms the parts
+ * and updates their positions (the heat maps are made again only for new parts or another bone).
+ * Also paints the cut tool's stroke. GL methods on the GL thread with the context current.
  */
 final class PartLayerView {
+    /** How many parts' meshes and textures are uploaded in one frame. */
+    static final int PARTS_PER_FRAME = 2;
     /** The cut stroke: white over a dark edge, legible on any part's tint (a red line vanished on the red torso). */
     private static final Color STROKE = Color.WHITE;
     private static final Color STROKE_EDGE = new Color(0, 0, 0, 170);
     private MeshLayer[] layers = new MeshLayer[0];
-    private int uploaded = -1;
-    private PartedCharacter uploadedParts;
+    private PartedCharacter drawn; // the parts in layers, complete
+    private MeshLayer[] next = new MeshLayer[0];
+    private PartedCharacter coming; // the parts being uploaded into next
+    private int comingDone;
     private BufferedImage mainPicture;
     private float[][] heat;
     private PartedCharacter heatOf;
@@ -43,10 +53,16 @@ final class PartLayerView {
     void forget(boolean contextLost) {
         if (contextLost) {
             layers = new MeshLayer[0];
+            next = new MeshLayer[0];
         }
-        uploaded = -1;
-        uploadedParts = null;
+        drawn = null;
+        coming = null;
         mainPicture = null;
+    }
+
+    /** True while new parts are being uploaded: the view should draw another frame soon. */
+    boolean uploading() {
+        return coming != null;
     }
 
     /**
@@ -63,41 +79,71 @@ final class PartLayerView {
                    int selectedBone) {
         PartedCharacter pc = parts.shown();
         BufferedImage main = parts.tintedPicture();
-        if (parts.revision() != uploaded || pc != uploadedParts) { // also the same parts again after fit mode showed none
-            int n = pc == null ? 0 : pc.partCount();
-            while (layers.length > n) {
-                r.removeLayer(gl, layers[layers.length - 1]);
-                layers = java.util.Arrays.copyOf(layers, layers.length - 1);
-            }
-            while (layers.length < n) {
-                layers = java.util.Arrays.copyOf(layers, layers.length + 1);
-                layers[layers.length - 1] = r.addLayer(gl);
-            }
-            for (int p = 0; p < n; p++) {
-                layers[p].setMesh(gl, pc.mesh(p));
-                layers[p].setTriangleOrder(gl, pc.triangleOrder(p));
-                layers[p].setPicture(gl, pc.texture(p));
-                layers[p].drawOrder(1 + pc.map().groups().drawRank(p));
-            }
-            BufferedImage want = main != null ? main : picture;
-            if (want != mainPicture) {
-                r.setPicture(gl, want);
-                mainPicture = want;
-            }
-            uploaded = parts.revision();
-            uploadedParts = pc;
+        BufferedImage want = main != null ? main : picture;
+        if (want != mainPicture) {
+            r.setPicture(gl, want);
+            mainPicture = want;
         }
-        if (pc != null) {
-            parts.deformShown();
-            float[][] heat = weights ? heat(pc, selectedBone) : null;
+        if (pc == null || pc == drawn) {
+            coming = null; // no parts now, or back to those drawn before the others were done
+        } else {
+            upload(gl, r, pc);
+        }
+        boolean old = pc != null && drawn != null && drawn != pc && drawn.character().rig() == pc.character().rig();
+        PartedCharacter show = pc == drawn || old ? drawn : null;
+        for (MeshLayer l : next) {
+            l.visible(false);
+        }
+        for (MeshLayer l : layers) {
+            l.visible(show != null);
+        }
+        if (show != null) {
+            parts.deform(show);
+            float[][] h = weights ? heat(show, selectedBone) : null;
             for (int p = 0; p < layers.length; p++) {
-                layers[p].updatePositions(gl, pc.positions(p));
+                layers[p].updatePositions(gl, show.positions(p));
                 layers[p].tint(PartMapImage.colour(p), parts.tinted() ? (float) PartMapImage.TINT : 0f);
-                layers[p].vertexColors(heat == null ? null : heat[p]).wireframe(wireframe);
+                layers[p].vertexColors(h == null ? null : h[p]).wireframe(wireframe);
             }
         }
-        r.mainLayer().visible(pc == null);
-        return pc != null;
+        r.mainLayer().visible(show == null);
+        return show != null;
+    }
+
+    /** Uploads the next parts of {@code pc} into layers of its own; when all are there, they replace the layers drawn. */
+    private void upload(GL gl, SceneRenderer r, PartedCharacter pc) {
+        int n = pc.partCount();
+        if (pc != coming) {
+            coming = pc;
+            comingDone = 0;
+            next = resize(gl, r, next, n);
+        }
+        for (int k = 0; k < PARTS_PER_FRAME && comingDone < n; k++, comingDone++) {
+            int p = comingDone;
+            next[p].setMesh(gl, pc.mesh(p));
+            next[p].setTriangleOrder(gl, pc.triangleOrder(p));
+            next[p].setPicture(gl, pc.texture(p));
+            next[p].drawOrder(1 + pc.map().groups().drawRank(p));
+        }
+        if (comingDone == n) {
+            MeshLayer[] t = layers;
+            layers = next;
+            next = t;
+            drawn = pc;
+            coming = null;
+        }
+    }
+
+    /** {@code have} with layers added or removed to make {@code n}. */
+    private static MeshLayer[] resize(GL gl, SceneRenderer r, MeshLayer[] have, int n) {
+        MeshLayer[] out = java.util.Arrays.copyOf(have, n);
+        for (int p = n; p < have.length; p++) {
+            r.removeLayer(gl, have[p]);
+        }
+        for (int p = have.length; p < n; p++) {
+            out[p] = r.addLayer(gl);
+        }
+        return out;
     }
 
     /** Each part's heat map of its own weights, recomputed when the parts or the bone changed. */

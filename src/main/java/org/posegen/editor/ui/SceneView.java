@@ -364,6 +364,9 @@ public final class SceneView implements ToolContext, SessionListener {
                 }
                 renderer.draw(gl, (float) camera.viewX(), (float) camera.viewY(), (float) camera.viewWidth(),
                         (float) camera.viewHeight(), style);
+                if (partView.uploading()) {
+                    panel.repaint(); // the next parts are uploaded in the next frame
+                }
             } catch (RuntimeException e) {
                 glFailure(e);
             }

@@ -84,7 +84,12 @@ class PartLayerViewTest {
     /** The view at scale 1, straight ARGB row by row from the top. */
     private int[] draw(boolean wireframe, boolean weights, int bone) {
         renderer.updatePositions(gl, model.positions());
-        assertTrue(view.update(gl, renderer, model.parts(), model.picture(), wireframe, weights, bone), "the parts are drawn");
+        boolean parts = view.update(gl, renderer, model.parts(), model.picture(), wireframe, weights, bone);
+        for (int frames = 1; view.uploading(); frames++) { // new parts come a few a frame
+            assertTrue(frames <= model.parts().shown().partCount() / PartLayerView.PARTS_PER_FRAME + 1, "uploaded in " + frames + " frames");
+            parts = view.update(gl, renderer, model.parts(), model.picture(), wireframe, weights, bone);
+        }
+        assertTrue(parts, "the parts are drawn");
         renderer.draw(gl, 0, 0, w, h, new RenderStyle().wireframeColor(WIRE));
         return GlTestSupport.readStraightArgb(gl, w, h);
     }
@@ -108,6 +113,9 @@ class PartLayerViewTest {
         }
         fitFrame();
         model.setMode(Mode.POSE);
+        renderer.updatePositions(gl, model.positions());
+        assertTrue(view.update(gl, renderer, model.parts(), model.picture(), false, false, -1) && view.uploading(),
+                "while the new parts upload, the parts drawn before (same rig) stay on screen");
         int opaqueAfter = opaque(draw(false, false, -1));
         assertEquals(opaqueBefore, opaqueAfter, opaqueBefore / 100.0, "the character is drawn as before the cut");
     }
