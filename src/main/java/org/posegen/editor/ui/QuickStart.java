@@ -33,6 +33,7 @@ final class QuickStart {
         l.add("5. " + menuItem(actions, "File", "file.exportPng") + ", or " + named(actions, "file.exportAnimation") + ".");
         l.add("");
         l.add("Wheel: zoom. Middle button (or " + named(actions, "tool.camera") + "): pan.");
+        l.add("Timeline ruler: Ctrl+wheel zooms, the wheel scrolls.");
         l.add("");
         l.add("Keys");
         for (ActionTable.MenuSpec m : actions.menus()) {
