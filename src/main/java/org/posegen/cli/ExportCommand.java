@@ -65,6 +65,10 @@ final class ExportCommand implements Callable<Integer> {
         if (out.getFileName() == null || out.getFileName().toString().isBlank()) {
             throw new ParameterException(spec.commandLine(), "--out must name a file, got " + out);
         }
+        String misnamed = format.misnamed(out);
+        if (misnamed != null) {
+            throw new ParameterException(spec.commandLine(), "--out " + misnamed);
+        }
         if (maxInfluences < 1 || maxInfluences > InfluenceTable.MAX_SLOTS) {
             throw new ParameterException(spec.commandLine(), "--max-influences must be 1 to " + InfluenceTable.MAX_SLOTS
                     + ", got " + maxInfluences);

@@ -52,6 +52,7 @@ public final class Main implements Runnable {
             commandLine.getErr().flush();
             return 1;
         });
+        cl.setParameterExceptionHandler(Main::usageError);
         String typo = CommandNames.unknownCommand(args);
         if (typo != null) {
             err.println("posegen: " + typo);
@@ -65,6 +66,23 @@ public final class Main implements Runnable {
             err.flush();
             return 1;
         }
+    }
+
+    /**
+     * A usage error in one line, with where to read the options (picocli would print the whole help
+     * after it, burying the one line that matters): exit 2.
+     */
+    private static int usageError(CommandLine.ParameterException ex, String[] args) {
+        CommandLine cl = ex.getCommandLine();
+        PrintWriter err = cl.getErr();
+        String suggestion = "";
+        if (ex instanceof CommandLine.UnmatchedArgumentException u && !u.getSuggestions().isEmpty()) {
+            suggestion = "; did you mean " + String.join(" or ", u.getSuggestions()) + "?";
+        }
+        err.println("posegen: " + CommandNames.oneLine(String.valueOf(ex.getMessage())) + suggestion
+                + " (see: " + cl.getCommandSpec().qualifiedName() + " --help)");
+        err.flush();
+        return 2;
     }
 
     /** One line for the user: our own messages as they are, anything else with its type, never a stack trace. */

@@ -42,6 +42,27 @@ public enum ExportFormat {
         return out.resolveSibling(n + suffix);
     }
 
+    /**
+     * Why {@code out} cannot name this format's main file, or null when it can: a name ending in
+     * another file type Posegen writes (hero.glb for glTF, hero.json for DragonBones) would otherwise
+     * get this format's suffix appended (hero.glb.gltf).
+     */
+    public String misnamed(Path out) {
+        String n = out.getFileName() == null ? "" : out.getFileName().toString();
+        String lower = n.toLowerCase(Locale.ROOT);
+        if (lower.endsWith(suffix)) {
+            return null;
+        }
+        for (String other : new String[] {".gltf", ".glb", ".json", ".png", ".atlas", ".bin"}) {
+            if (lower.endsWith(other)) {
+                String stem = n.substring(0, n.length() - other.length());
+                return n + " ends in " + other + ", but " + this + " writes " + stem + suffix
+                        + "; give " + stem + " or " + stem + suffix;
+            }
+        }
+        return null;
+    }
+
     /** Every file this format writes for {@code out}, the main file last. */
     public List<Path> files(Path out) {
         Path main = mainFile(out);
