@@ -56,12 +56,17 @@ final class BenchCommand implements Callable<Integer> {
             description = "parts: time only the body-part map and the filling of hidden pixels (default character and 2048x2048).")
     String what;
 
-    @Override
-    public Integer call() {
+    /** Refuses run counts below 1 (warm-up below 0) or above {@link #MAX_RUNS}: a usage error of {@code spec}. */
+    static void checkRuns(picocli.CommandLine.Model.CommandSpec spec, int runs, int warmup) {
         if (runs < 1 || runs > MAX_RUNS || warmup < 0 || warmup > MAX_RUNS) {
             throw new picocli.CommandLine.ParameterException(spec.commandLine(), "--runs must be 1 to " + MAX_RUNS
                     + " and --warmup 0 to " + MAX_RUNS + ", got --runs " + runs + " --warmup " + warmup);
         }
+    }
+
+    @Override
+    public Integer call() {
+        checkRuns(spec, runs, warmup);
         if (what != null) {
             if (!what.equals("parts")) {
                 throw new picocli.CommandLine.ParameterException(spec.commandLine(), "unknown benchmark '" + what + "'; known: parts");

@@ -32,9 +32,7 @@ final class BenchFitCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        if (runs < 1 || warmup < 0) {
-            throw new picocli.CommandLine.ParameterException(spec.commandLine(), "--runs must be >= 1 and --warmup >= 0");
-        }
+        BenchCommand.checkRuns(spec, runs, warmup);
         BufferedImage character = PictureIO.read(Home.defaultPicture());
         for (BufferedImage p : new BufferedImage[]{character, square(character, 2048)}) {
             ThreadMXBean threads = ManagementFactory.getThreadMXBean();

@@ -44,6 +44,9 @@ class CommandBoundsTest {
         cli.run("bench", "--warmup", "2000000000");
         assertEquals(2, cli.exit);
         assertFalse(cli.err.contains("--cell"), cli.err);
+        cli.run("bench", "fit", "--runs", "100000000");
+        assertEquals(2, cli.exit, "bench fit too: " + cli.err);
+        assertTrue(cli.err.contains("--runs must be 1 to 10000"), cli.err);
     }
 
     @Test
