@@ -29,7 +29,7 @@ import org.posegen.editor.EditorSession;
 final class TimelinePanel extends JPanel {
     private final TimelineCommands t;
     private final TimelineRuler ruler;
-    private final SpinnerNumberModel fps = new SpinnerNumberModel(Timeline.DEFAULT_FPS, 1, Clip.MAX_FPS, 1);
+    private final SpinnerNumberModel fps = new SpinnerNumberModel(Timeline.DEFAULT_FPS, Clip.MIN_FPS, Clip.MAX_FPS, 1);
     private final JCheckBox loop = new JCheckBox("Loop");
     private final JLabel position = new JLabel();
     private final Timer timer;
@@ -105,7 +105,7 @@ final class TimelinePanel extends JPanel {
         updating = true;
         try {
             if (fps.getNumber().doubleValue() != tl.fps()) {
-                fps.setValue(Math.max(1, tl.fps()));
+                fps.setValue(tl.fps());
             }
             loop.setSelected(tl.loop());
         } finally {

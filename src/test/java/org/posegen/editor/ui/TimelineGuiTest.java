@@ -287,4 +287,19 @@ class TimelineGuiTest extends DefaultWindowGuiTest {
         assertEquals(w0, ruler(1).x - ruler(0).x, 1, "zooming out stops at the whole clip");
         assertTrue(gui.prompts.failures.isEmpty(), gui.prompts.failures.toString());
     }
+
+    @Test
+    @Order(10)
+    void aClipSlowerThanOneFrameASecondKeepsItsRate() {
+        GuiDriver.on(() -> gui.window.commands().timeline().clips().setFps(0.5));
+        gui.idle();
+        GuiDriver.on(() -> gui.window.timeline().refresh());
+        gui.idle();
+        javax.swing.JSpinner spinner = (javax.swing.JSpinner) GuiDriver.get(
+                () -> EditorWindow.findByName(gui.window.timeline(), "timeline.fps"));
+        assertEquals(0.5, GuiDriver.get(() -> ((Number) spinner.getValue()).doubleValue()), 1e-9, "the spinner shows 0.5 fps");
+        assertEquals(0.5, timeline().fps(), 1e-9, "showing it did not change the clip's rate");
+        GuiDriver.on(() -> gui.window.commands().timeline().clips().setFps(24));
+        gui.idle();
+    }
 }
