@@ -10,8 +10,10 @@ final class Rendering {
 
     static OffscreenRenderer open() {
         if (!GlSupport.isAvailable()) {
-            throw new Main.CliFailure("cannot render: no OpenGL available (" + GlSupport.unavailableReason()
-                    + "); on a machine without a display run under xvfb-run");
+            String why = GlSupport.unavailableReason();
+            boolean noDisplay = why.startsWith("no X display");
+            throw new Main.CliFailure("cannot render: " + (noDisplay ? "no OpenGL available (" + why
+                    + "); on a machine without a display run under xvfb-run" : why));
         }
         return new OffscreenRenderer();
     }

@@ -156,43 +156,101 @@ public final class GlSupport {
         return null;
     }
 
+    /** Start-up attempts before OpenGL is given up: opening JOGL's second X connection can fail now and then on a busy X server. */
+    static final int ATTEMPTS = 3;
+
     private static void probe() {
         synchronized (LOCK) {
             if (probed) {
                 return;
             }
             probed = true;
+            reason = displayProblem(System.getProperty("os.name"), System.getenv("DISPLAY"));
+            if (reason != null) {
+                return;
+            }
+            java.io.PrintStream err = System.err;
+            java.io.ByteArrayOutputStream said = new java.io.ByteArrayOutputStream();
+            System.setErr(new java.io.PrintStream(said, true)); // JOGL prints "handled" exceptions of its own
             try {
-                reason = displayProblem(System.getProperty("os.name"), System.getenv("DISPLAY"));
-                if (reason != null) {
-                    return;
-                }
-                GLProfile.initSingleton();
-                GLProfile chosen = null;
-                for (String name : new String[] {GLProfile.GL3, GLProfile.GL3bc}) {
-                    if (GLProfile.isAvailable(name)) {
-                        chosen = GLProfile.get(name);
-                        break;
+                for (int attempt = 1; attempt <= ATTEMPTS; attempt++) {
+                    if (attempt > 1) {
+                        retryPause(attempt);
+                    }
+                    if (probeOnce()) {
+                        return;
+                    }
+                    if (!reason.startsWith("OpenGL initialisation failed")) {
+                        return; // a real answer (too old a version), not a start-up failure: no retry
                     }
                 }
-                if (chosen == null) {
-                    GLProfile max = GLProfile.getMaximum(true);
-                    reason = "OpenGL " + MIN_MAJOR + "." + MIN_MINOR + " or newer is needed, the best profile here is "
-                            + (max == null ? "none" : max.getName());
-                    return;
-                }
-                String tried = tryContext(chosen);
-                if (tried.startsWith("!")) {
-                    reason = tried.substring(1);
-                    return;
-                }
-                profile = chosen;
-                description = tried;
-            } catch (Throwable t) { // UnsatisfiedLinkError, NativeWindowException, GLException, ...
-                profile = null;
-                reason = "OpenGL initialisation failed: " + t;
+                reason = "OpenGL did not start on display " + System.getenv("DISPLAY") + " (" + reason + ")";
+            } finally {
+                System.setErr(err);
             }
         }
+    }
+
+    /** Undoes a failed JOGL start-up and waits a little before the next attempt. */
+    private static void retryPause(int attempt) {
+        try {
+            GLProfile.shutdown();
+        } catch (Throwable ignored) { // a start-up that failed half-way may not shut down cleanly
+        }
+        try {
+            Thread.sleep(150L * attempt);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    /** One attempt: true with {@link #profile} set, false with {@link #reason} set. */
+    private static boolean probeOnce() {
+        profile = null;
+        description = null;
+        try {
+            GLProfile.initSingleton();
+            GLProfile chosen = null;
+            for (String name : new String[] {GLProfile.GL3, GLProfile.GL3bc}) {
+                if (GLProfile.isAvailable(name)) {
+                    chosen = GLProfile.get(name);
+                    break;
+                }
+            }
+            if (chosen == null) {
+                GLProfile max = GLProfile.getMaximum(true);
+                if (max == null || max.getName().equals(GLProfile.GL2) || max.getName().startsWith("GLES")) {
+                    reason = "OpenGL " + MIN_MAJOR + "." + MIN_MINOR + " or newer is needed, the best profile here is "
+                            + (max == null ? "none" : max.getName());
+                    return false;
+                }
+                reason = "OpenGL initialisation failed: no OpenGL profile on the display";
+                return false;
+            }
+            String tried = tryContext(chosen);
+            if (tried.startsWith("!")) {
+                reason = tried.substring(1);
+                return false;
+            }
+            profile = chosen;
+            description = tried;
+            reason = null;
+            return true;
+        } catch (Throwable t) { // UnsatisfiedLinkError, NativeWindowException, GLException, ...
+            reason = "OpenGL initialisation failed: " + shortReason(t);
+            return false;
+        }
+    }
+
+    /** A throwable's message cut before JOGL's device dump ("... not available on device X11GraphicsDevice[...]"). */
+    static String shortReason(Throwable t) {
+        String m = t.getMessage() == null ? t.getClass().getSimpleName() : t.getMessage();
+        m = m.lines().findFirst().orElse("").strip();
+        int device = m.indexOf(" on device ");
+        if (device > 0) {
+            m = m.substring(0, device);
+        }
+        return m.length() > 160 ? m.substring(0, 157) + "..." : m;
     }
 
     /** Creates a 1x1 offscreen context; returns its description, or "!" + the reason it is unusable. */

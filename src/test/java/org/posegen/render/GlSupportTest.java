@@ -43,6 +43,18 @@ class GlSupportTest {
     }
 
     @Test
+    void aStartUpFailureIsSaidShortlyWithoutJoglsDeviceDump() {
+        String m = GlSupport.shortReason(new com.jogamp.opengl.GLException("Profiles [GL4bc, GL4, GL3bc, GL3] not available"
+                + " on device X11GraphicsDevice[type .x11, connection :95, unitID 0, handle 0x0, owner false, "
+                + "ResourceToolkitLock[obj 0x4a8355dd, isOwner false, <3c1e3314, 1b7e0c4c>[count 0, qsz 0, owner <NULL>]]]"));
+        assertEquals("Profiles [GL4bc, GL4, GL3bc, GL3] not available", m);
+        String longOne = GlSupport.shortReason(new IllegalStateException("x".repeat(400) + "\nsecond line"));
+        assertEquals(160, longOne.length(), "cut to 160 characters");
+        assertTrue(longOne.endsWith("..."));
+        assertEquals("UnsatisfiedLinkError", GlSupport.shortReason(new UnsatisfiedLinkError()));
+    }
+
+    @Test
     void errorNamesAreSymbolic() {
         assertEquals("GL_INVALID_ENUM (0x500)", GlSupport.errorName(GL.GL_INVALID_ENUM));
         assertEquals("GL_OUT_OF_MEMORY (0x505)", GlSupport.errorName(GL.GL_OUT_OF_MEMORY));
