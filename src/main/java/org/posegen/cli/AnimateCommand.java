@@ -1,6 +1,7 @@
 package org.posegen.cli;
 
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 
@@ -116,6 +117,9 @@ final class AnimateCommand implements Callable<Integer> {
         Path[] inputs = OutputTarget.inputs(character.imagePath(), character.rigPath(), clipFile, fromFile, toFile);
         if (clipFile != null) {
             c = ClipIO.read(clipFile);
+            List<Path> all = new java.util.ArrayList<>(List.of(inputs));
+            all.addAll(ClipIO.poseFiles(clipFile, Home.poseFolders())); // the stored poses its keys read
+            inputs = all.toArray(Path[]::new);
         } else {
             PoseIO.read(toFile); // a malformed pose is reported before the character is bound
             if (fromFile != null) {

@@ -85,6 +85,9 @@ final class ExportCommand implements Callable<Integer> {
             clipFiles.add(ClipIO.locate(name));
         }
         inputs.addAll(clipFiles);
+        for (Path f : clipFiles) {
+            inputs.addAll(ClipIO.poseFiles(f, Home.poseFolders())); // the stored poses its keys read
+        }
         for (Path f : format.files(out)) {
             OutputTarget.file(f, null, inputs.toArray(Path[]::new));
         }

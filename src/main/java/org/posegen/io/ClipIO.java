@@ -209,35 +209,70 @@ public final class ClipIO {
     }
 
     private static Pose loadPoseFile(Path clipFile, String ctx, String poseName, List<Path> poseFolders) {
-        Path poseFile;
+        Path poseFile = poseFileOf(clipFile, poseName, poseFolders);
         if (poseName.contains("/") || poseName.endsWith(".json")) {
-            Path dir = clipFile.toAbsolutePath().getParent();
-            poseFile = dir == null ? Path.of(poseName) : dir.resolve(poseName);
             if (!Files.isRegularFile(poseFile)) {
                 String why = !Files.exists(poseFile) ? "no pose file " + brief(poseFile.toString())
                         : brief(poseFile.toString()) + " is " + (Files.isDirectory(poseFile) ? "a folder" : InputFiles.special(poseFile))
                         + ", not a pose file";
                 throw new InputException(clipFile, ctx + "unknown pose '" + brief(poseName) + "': " + why);
             }
-        } else {
-            poseFile = null;
-            for (Path dir : poseFolders) {
-                Path p = dir.resolve(poseName + ".json");
-                if (Files.isRegularFile(p)) {
-                    poseFile = p;
-                    break;
-                }
-            }
-            if (poseFile == null) {
-                throw new InputException(clipFile, ctx + "unknown pose '" + brief(poseName) + "': no stored pose of that name in "
-                        + poseFolders);
-            }
+        } else if (poseFile == null) {
+            throw new InputException(clipFile, ctx + "unknown pose '" + brief(poseName) + "': no stored pose of that name in "
+                    + poseFolders);
         }
         try {
             return PoseIO.read(poseFile);
         } catch (InputException e) {
             throw new InputException(clipFile, ctx + "pose '" + brief(poseName) + "': " + e.getMessage(), e);
         }
+    }
+
+    /**
+     * The file a key's {@code "pose"} names: a path (with a / or ending in .json) relative to the
+     * clip's folder, else NAME.json in the first of {@code poseFolders} that has it (null if none has).
+     */
+    private static Path poseFileOf(Path clipFile, String poseName, List<Path> poseFolders) {
+        if (poseName.contains("/") || poseName.endsWith(".json")) {
+            Path dir = clipFile.toAbsolutePath().getParent();
+            return dir == null ? Path.of(poseName) : dir.resolve(poseName);
+        }
+        for (Path dir : poseFolders) {
+            Path p = dir.resolve(poseName + ".json");
+            if (Files.isRegularFile(p)) {
+                return p;
+            }
+        }
+        return null;
+    }
+
+    /**
+     * The pose files a clip file's keys read ({@code "pose"} names looked up as {@link #read} does),
+     * so a command can refuse to write over them; names that lead to no file are left out (reading
+     * the clip reports them).
+     *
+     * @throws InputException when the clip file is not readable JSON
+     */
+    public static List<Path> poseFiles(Path clipFile, List<Path> poseFolders) {
+        List<Path> files = new java.util.ArrayList<>();
+        JsonNode keys = Json.read(clipFile).get("keys");
+        if (keys == null || !keys.isArray()) {
+            return files;
+        }
+        for (JsonNode k : keys) {
+            JsonNode pn = k == null ? null : k.get("pose");
+            if (pn != null && pn.isTextual()) {
+                try {
+                    Path f = poseFileOf(clipFile, pn.asText(), poseFolders);
+                    if (f != null && Files.exists(f)) {
+                        files.add(f);
+                    }
+                } catch (java.nio.file.InvalidPathException e) {
+                    // not a file name: reading the clip says so
+                }
+            }
+        }
+        return files;
     }
 
     /**

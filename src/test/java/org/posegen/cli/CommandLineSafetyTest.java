@@ -63,6 +63,23 @@ class CommandLineSafetyTest {
     }
 
     @Test
+    void theStoredPosesAClipReadsAreNeverOverwritten() throws Exception {
+        String pose = "{\"name\": \"mine\", \"angles\": {\"upper_arm_r\": 40.0}}";
+        Path poseFile = Files.writeString(dir.resolve("mine.json"), pose);
+        Path clip = Files.writeString(dir.resolve("clip.json"), "{\"name\": \"c\", \"fps\": 4, \"keys\": ["
+                + "{\"time\": 0, \"pose\": \"mine.json\"}, {\"time\": 1, \"pose\": \"mine.json\"}]}");
+        // the sprite sheet's atlas beside mine.png would be mine.json, the pose the clip's keys read
+        cli.run("animate", "--image", cli.picture.toString(), "--rig", cli.rig.toString(), "--clip", clip.toString(),
+                "--sheet", "--out", dir.resolve("mine.png").toString());
+        assertOneLine(1, "is also an input");
+        cli.run("export", "--image", cli.picture.toString(), "--rig", cli.rig.toString(), "--clip", clip.toString(),
+                "--format", "spine", "--out", poseFile.toString());
+        assertOneLine(1, "is also an input");
+        assertEquals(pose, Files.readString(poseFile), "the pose file is untouched");
+        assertFalse(Files.exists(dir.resolve("mine.png")), "nothing written");
+    }
+
+    @Test
     void outputsWithTheWrongExtensionAreRefused() throws Exception {
         Path json = Files.writeString(dir.resolve("a.rig.json"), "{}");
         cli.run("render", "--image", cli.picture.toString(), "--rig", cli.rig.toString(), "--out", json.toString());
