@@ -19,6 +19,11 @@ public record Clip(String name, double fps, boolean loop, List<ClipKey> keys) {
     public static final double MIN_FPS = 0.01;
     /** Most keys accepted (more than one per frame of a 10-minute clip at 30 fps; more takes minutes to load). */
     public static final int MAX_KEYS = 20_000;
+    /**
+     * Least time between two keys, seconds: closer keys would fall on one time in the engine files
+     * (their times are written to six decimals) and give a zero-length clip.
+     */
+    public static final double MIN_KEY_GAP = 1e-6;
     /** Longest duration accepted, seconds (10 minutes). */
     public static final double MAX_DURATION = 600;
 
@@ -42,9 +47,9 @@ public record Clip(String name, double fps, boolean loop, List<ClipKey> keys) {
             if (k == 0 && t != 0) {
                 throw new ClipException(k, "the first key's time must be 0, got " + t);
             }
-            if (k > 0 && !(t > keys.get(k - 1).time())) {
-                throw new ClipException(k, "times must increase strictly: " + t + " s is not after keys["
-                        + (k - 1) + "]'s " + keys.get(k - 1).time() + " s");
+            if (k > 0 && !(t >= keys.get(k - 1).time() + MIN_KEY_GAP)) {
+                throw new ClipException(k, "times must increase strictly (by at least " + MIN_KEY_GAP + " s): " + t
+                        + " s is not after keys[" + (k - 1) + "]'s " + keys.get(k - 1).time() + " s");
             }
             if (t > MAX_DURATION) {
                 throw new ClipException(k, "time " + t + " s makes the clip longer than " + (int) (MAX_DURATION / 60)

@@ -16,7 +16,7 @@ public record Timeline(String name, double fps, boolean loop, List<ClipKey> keys
     /** Frame rate of a new clip. */
     public static final double DEFAULT_FPS = 24;
     /** Two keys closer than this, seconds, are at the same time. */
-    public static final double SAME_TIME = 1e-6;
+    public static final double SAME_TIME = Clip.MIN_KEY_GAP;
 
     /** @throws ClipException naming the key at fault: times not increasing, negative or too late; a bad rate */
     public Timeline {

@@ -85,6 +85,8 @@ class ClipIOTest {
                 .contains("keys[1]: unknown pose 'fly'"));
         assertTrue(error("{\"fps\": 24, \"keys\": [{\"time\": 0, \"pose\": \"wave\"}, {\"time\": 1, \"pose\": \"walk\"},"
                 + " {\"time\": 0.5, \"pose\": \"wave\"}]}").contains("keys[2]: times must increase strictly"));
+        assertTrue(error("{\"fps\": 24, \"keys\": [{\"time\": 0, \"pose\": \"wave\"}, {\"time\": 1e-300, \"pose\": \"walk\"}]}")
+                .contains("keys[1]: times must increase strictly (by at least 1.0E-6 s)"), "keys closer than a microsecond");
         assertTrue(error("{\"fps\": 24, \"keys\": [{\"time\": 0.2, \"pose\": \"wave\"}]}")
                 .contains("keys[0]: the first key's time must be 0"));
         assertTrue(error("{\"fps\": 24, \"keys\": [{\"time\": 0, \"pose\": \"wave\", \"ease\": \"bouncy\"}]}")
