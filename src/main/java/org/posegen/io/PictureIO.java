@@ -45,7 +45,8 @@ public final class PictureIO {
                     throw new InputException(file, "has no pixels (" + w + "x" + h + ")");
                 }
                 if (w > MAX_SIDE || h > MAX_SIDE || (long) w * h > MAX_PIXELS) {
-                    throw new InputException(file, "is too large: " + w + "x" + h + " pixels (at most "
+                    throw new InputException(file, "is too large: " + w + "x" + h + " pixels, "
+                            + Math.round((double) w * h / (1 << 20)) + " megapixels (at most "
                             + MAX_SIDE + " per side and " + (MAX_PIXELS >> 20) + " megapixels)");
                 }
                 BufferedImage img = reader.read(0);

@@ -60,6 +60,22 @@ class PictureIOTest {
     }
 
     @Test
+    void aPictureWithinTheSideLimitButOverThePixelLimitSaysHowManyMegapixelsItHas() throws IOException {
+        ByteArrayOutputStream bo = new ByteArrayOutputStream();
+        ImageIO.write(new BufferedImage(1, 1, BufferedImage.TYPE_INT_ARGB), "png", bo);
+        byte[] png = bo.toByteArray();
+        java.nio.ByteBuffer.wrap(png, 16, 8).putInt(PictureIO.MAX_SIDE).putInt(PictureIO.MAX_SIDE);
+        java.util.zip.CRC32 crc = new java.util.zip.CRC32();
+        crc.update(png, 12, 17); // "IHDR" and its 13 bytes
+        java.nio.ByteBuffer.wrap(png, 29, 4).putInt((int) crc.getValue());
+        Path f = Files.write(dir.resolve("wide.png"), png);
+        InputException e = assertThrows(InputException.class, () -> PictureIO.read(f));
+        long mp = (long) PictureIO.MAX_SIDE * PictureIO.MAX_SIDE >> 20;
+        assertTrue(e.getMessage().contains(PictureIO.MAX_SIDE + "x" + PictureIO.MAX_SIDE + " pixels, " + mp + " megapixels (at most"),
+                e.getMessage());
+    }
+
+    @Test
     void hugePictureIsRefusedFromItsHeader() throws IOException {
         // a valid PNG header claiming 20000 x 20000 pixels, with no pixel data behind it
         ByteArrayOutputStream bo = new ByteArrayOutputStream();
