@@ -94,6 +94,8 @@ class ClipFileHostileInputTest {
                 + "{\"time\": 0.5, \"pose\": \"walk\"}]}").contains("keys[2]"));
         assertTrue(refused("{\"keys\": [{\"time\": 0, \"pose\": \"walk\"}, {\"time\": 601, \"pose\": \"wave\"}]}").contains("keys[1]"));
         assertTrue(refused("{\"keys\": [{\"time\": 0, \"pose\": \"walk\"}, {\"time\": 1e400, \"pose\": \"wave\"}]}").contains("keys[1]"));
+        assertTrue(refused("{\"keys\": [{\"time\": 0, \"pose\": \"walk\"}, {\"time\": 4.9e-324, \"pose\": \"wave\"}]}")
+                .contains("keys[1]: times must increase strictly (by at least"), "keys closer than a microsecond");
     }
 
     @Test
@@ -108,7 +110,7 @@ class ClipFileHostileInputTest {
                 + "\"hand_l\": {\"at\": [-1000000, 0], \"chain\": 5}, \"spine\": {\"at\": [320, 400], \"chain\": 1}}}]}",
             // one key; steps far below a frame
             "{\"keys\": [{\"time\": -0.0, \"pose\": \"walk\", \"mirror\": true}]}",
-            "{\"fps\": 1, \"keys\": [{\"time\": 0, \"pose\": \"walk\"}, {\"time\": 4.9e-324, \"pose\": \"wave\"}, {\"time\": 1e-300, \"pose\": \"sit\"}]}",
+            "{\"fps\": 1, \"keys\": [{\"time\": 0, \"pose\": \"walk\"}, {\"time\": 1e-6, \"pose\": \"wave\"}, {\"time\": 2e-6, \"pose\": \"sit\"}]}",
         };
         for (String json : clips) {
             Path f = clip(json);
