@@ -2,8 +2,8 @@ package org.posegen.skeleton.fit;
 
 /**
  * What the silhouette shows of the body along medial paths ({@link Trace}), in cell coordinates of
- * one {@link WorkMask}: the top of the gap between the legs, a neck below the head, whether a limb
- * ends at a cut that opened a loop. Static, allocation-free.
+ * one {@link WorkMask}: the torso, the top of a shoulder, the top of the gap between the legs, a
+ * neck below the head, whether a limb ends at a cut that opened a loop. Static methods.
  */
 final class BodyShape {
     private BodyShape() {
@@ -73,5 +73,57 @@ final class BodyShape {
             }
         }
         return false;
+    }
+
+    /** The middle of the run of opaque cells of the row through {@code p} that holds it (its x when outside). */
+    static double runMiddle(WorkMask m, double[] p) {
+        int x = (int) Math.floor(p[0]), y = (int) Math.floor(p[1]);
+        if (x < 0 || y < 0 || x >= m.w || y >= m.h || !m.in[y * m.w + x]) {
+            return p[0];
+        }
+        int a = x, b = x;
+        while (a > 0 && m.in[y * m.w + a - 1]) {
+            a--;
+        }
+        while (b < m.w - 1 && m.in[y * m.w + b + 1]) {
+            b++;
+        }
+        return (a + b + 1) / 2.0;
+    }
+
+    /**
+     * A shoulder sits one arm half width below the top of the shoulder: where the outline above it
+     * is nearer than that (an arm hanging down leaves the torso low, at the armpit), it is moved up.
+     * The top is the first outline met going straight up from the shoulder (so a head above a gap
+     * does not count), between cells.
+     */
+    static double[] underShoulderTop(WorkMask m, double[] p, double r) {
+        double up = CentreLine.edge(m, p, 0, -1, p[1]);
+        if (Double.isNaN(up)) {
+            return p;
+        }
+        double want = p[1] - up + r;
+        return want < p[1] ? new double[]{p[0], want} : p;
+    }
+
+    /** The torso: the silhouette opened by a disc of radius {@code rOpen}, the part holding cell {@code seed}. */
+    static boolean[] torso(WorkMask m, float[] inside, double rOpen, int seed) {
+        int n = m.in.length;
+        boolean[] core = new boolean[n];
+        for (int i = 0; i < n; i++) {
+            core[i] = inside[i] >= rOpen;
+        }
+        float[] d = DistanceTransform.toNearest(core, m.w, m.h);
+        boolean[] opened = new boolean[n];
+        for (int i = 0; i < n; i++) {
+            opened[i] = m.in[i] && d[i] <= rOpen;
+        }
+        Components c = Components.of(opened, m.w, m.h);
+        int id = c.label[seed];
+        boolean[] t = new boolean[n];
+        for (int i = 0; i < n; i++) {
+            t[i] = id != 0 && c.label[i] == id;
+        }
+        return t;
     }
 }

@@ -13,12 +13,19 @@ package org.posegen.skeleton.fit;
 final class Cuts {
     /** A loop is only opened by a cut at most this fraction of the character's height long. */
     static final double MAX_LOOP_CUT = 0.12;
+    /**
+     * A cell less opaque than this counts as part of a gap when looking for loops: a gap between arm
+     * and body thinner than a cell leaves cells only partly opaque, not background.
+     */
+    static final double GAP = 0.8;
 
     /** The cuts made so far and which limbs they freed. */
     static final class Plan {
         final boolean[] cells;
         /** The cells of the cuts opening loops (hands on hips). */
         final boolean[] loops;
+        /** The lowest point of each hole a loop cut opened (x, y), where an arm around it rejoins the body. */
+        final java.util.List<double[]> loopEnds = new java.util.ArrayList<>();
         /** Arms cut free along the body, by side (0 = picture's left), and legs parted by a cut. */
         final boolean[] alongBody = new boolean[2];
         boolean legs;
@@ -61,18 +68,27 @@ final class Cuts {
         int w = m.w, h = m.h;
         boolean[] out = new boolean[m.in.length];
         for (int i = 0; i < out.length; i++) {
-            out[i] = !m.in[i];
+            out[i] = m.coverage[i] < GAP;
         }
         Components c = Components.of(out, w, h);
+        boolean[] outside = new boolean[out.length];
+        for (int i = 0; i < out.length; i++) {
+            int id = c.label[i];
+            outside[i] = id != 0 && (c.box[4 * id] == 0 || c.box[4 * id + 1] == 0 || c.box[4 * id + 2] == w - 1 || c.box[4 * id + 3] == h - 1);
+        }
         for (int id = 1; id <= c.count(); id++) {
             int[] b = c.box;
-            boolean border = b[4 * id] == 0 || b[4 * id + 1] == 0 || b[4 * id + 2] == w - 1 || b[4 * id + 3] == h - 1;
-            int by = b[4 * id + 3];
-            if (border || c.area[id] < 3 || b[4 * id + 1] < top + 0.15 * height) {
+            int bx0 = b[4 * id], by0 = b[4 * id + 1], bx1 = b[4 * id + 2], by = b[4 * id + 3];
+            boolean border = bx0 == 0 || by0 == 0 || bx1 == w - 1 || by == h - 1;
+            boolean kept = false, large = Math.max(bx1 - bx0, by - by0) + 1 >= 0.06 * height;
+            for (int i = 0; i < out.length && !kept; i++) {
+                kept = c.label[i] == id && !m.in[i];
+            }
+            if (border || by0 < top + 0.15 * height || !(kept || large)) {
                 continue;
             }
             double sx = 0, n = 0;
-            for (int x = b[4 * id]; x <= b[4 * id + 2]; x++) {
+            for (int x = bx0; x <= bx1; x++) {
                 if (c.label[by * w + x] == id) {
                     sx += x + 0.5;
                     n++;
@@ -83,7 +99,7 @@ final class Cuts {
             for (int deg = 0; deg <= 80; deg += 5) {
                 for (int sign = -1; sign <= 1; sign += 2) {
                     double a = Math.toRadians(sign * deg), dx = Math.sin(a), dy = Math.cos(a);
-                    double len = ray(m, c, id, x0, y0, dx, dy, best);
+                    double len = ray(m, c, outside, id, x0, y0, dx, dy, best);
                     if (len < best) {
                         best = len;
                         bestA = a;
@@ -94,6 +110,13 @@ final class Cuts {
                 }
             }
             if (!Double.isNaN(bestA)) {
+                for (int i = 0; i < out.length; i++) { // a gap thinner than a cell is only partly transparent: cut it too
+                    if (c.label[i] == id && m.in[i]) {
+                        plan.cells[i] = true;
+                        plan.loops[i] = true;
+                    }
+                }
+                plan.loopEnds.add(new double[]{x0, y0 + 0.5});
                 double x1 = x0 + best * Math.sin(bestA), y1 = y0 + best * Math.cos(bestA);
                 segment(m, plan.cells, x0, y0, x1, y1);
                 segment(m, plan.loops, x0, y0, x1, y1);
@@ -101,8 +124,8 @@ final class Cuts {
         }
     }
 
-    /** The distance along (dx, dy) from a hole to the first background cell not of that hole, or {@code max} when there is none nearer. */
-    private static double ray(WorkMask m, Components c, int hole, double x, double y, double dx, double dy, double max) {
+    /** The distance along (dx, dy) from a hole to the first outside cell or other hole, or {@code max} when there is none nearer or the way leads back into the hole. */
+    private static double ray(WorkMask m, Components c, boolean[] outside, int hole, double x, double y, double dx, double dy, double max) {
         boolean left = false;
         for (double t = 0; t < max; t += 0.25) {
             int cx = (int) Math.floor(x + t * dx), cy = (int) Math.floor(y + t * dy);
@@ -110,10 +133,13 @@ final class Cuts {
                 return t;
             }
             int i = cy * m.w + cx;
-            if (m.in[i]) {
+            if (c.label[i] != hole) {
                 left = true;
             } else if (left) {
-                return c.label[i] == hole ? max : t;
+                return max;
+            }
+            if (left && (outside[i] || (c.label[i] != 0 && c.label[i] != hole))) {
+                return t;
             }
         }
         return max;
@@ -174,15 +200,8 @@ final class Cuts {
             if (y >= m.h || cx < 0 || cx >= m.w || !m.in[y * m.w + cx]) {
                 continue;
             }
-            int a = cx, b = cx;
-            while (a > 0 && m.in[y * m.w + a - 1]) {
-                a--;
-            }
-            while (b < m.w - 1 && m.in[y * m.w + b + 1]) {
-                b++;
-            }
-            x = (a + b + 1) / 2.0;
             double cy = y + 0.5;
+            x = BodyShape.runMiddle(m, new double[]{x, cy});
             if (Double.isNaN(px)) {
                 segment(m, cut, x, cy, x, cy + 3); // out through whatever lies below
             } else {

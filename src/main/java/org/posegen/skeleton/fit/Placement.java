@@ -33,8 +33,12 @@ final class Placement {
     private final double top, height;
     private final Cuts.Plan plan;
     private final boolean mayCut;
+    /** The mask before any cut (a wrist where a hand on the hip rejoins the body is centred on it, not on the cut). */
+    private final WorkMask drawn;
+    private final boolean[] loopArm = new boolean[2];
 
-    private Placement(WorkMask m, float[] inside, double top, double height, Cuts.Plan plan, boolean mayCut) {
+    private Placement(WorkMask m, WorkMask drawn, float[] inside, double top, double height, Cuts.Plan plan, boolean mayCut) {
+        this.drawn = drawn;
         this.m = m;
         this.inside = inside;
         this.top = top;
@@ -69,7 +73,7 @@ final class Placement {
             try {
                 List<Extremities.End> ends = Extremities.find(m, inside, g, height);
                 Extremities.Ends e = Extremities.match(ends, m, top, height);
-                Placement p = new Placement(m, inside, top, height, plan, pass < PASSES - 1);
+                Placement p = new Placement(m, m0, inside, top, height, plan, pass < PASSES - 1);
                 p.place(g, e, ends.size());
                 return p;
             } catch (Cuts.Needed n) {
@@ -127,10 +131,11 @@ final class Placement {
             }
         }
         double rOpen = Math.min(0.85 * rTorso, Math.max(0.6 * rTorso, 1.3 * rMax));
-        boolean[] torso = torso(rOpen, spine.cells[torsoIdx]);
+        boolean[] torso = BodyShape.torso(m, inside, rOpen, spine.cells[torsoIdx]);
         int[] rootJoint = {4, 8, 12, 16};
         double[][] roots = new double[4][];
         double[] rootArc = new double[4];
+        boolean[] outsideTorso = new boolean[4];
         for (int i = 0; i < 4; i++) {
             Trace t = limbs[i];
             if (t == null) {
@@ -142,13 +147,14 @@ final class Placement {
                     last = k;
                 }
             }
+            outsideTorso[i] = last < 0;
             double exit = last < 0 ? 0 : t.s[last];
             rootArc[i] = Math.max(0, exit - rLimb[i]);
             roots[i] = t.pointAt(rootArc[i]);
             double clear = (rTorso - rLimb[i]) / rTorso;
             confidence[rootJoint[i]] = last < 0 ? 0.3 : clamp(0.3 + clear);
             if (i < 2) {
-                roots[i] = underShoulderTop(roots[i], rLimb[i]);
+                roots[i] = BodyShape.underShoulderTop(m, roots[i], rLimb[i]);
             }
             set(rootJoint[i], roots[i]);
         }
@@ -156,21 +162,22 @@ final class Placement {
         for (int i = 2; i < 4 && !Double.isNaN(crotch); i++) {
             // a hip sits one leg half width above the top of the gap between the legs (trousers or a
             // skirt wider than the torso can make the torso reach further down)
-            double want = crotch - rLimb[i];
-            if (want < roots[i][1]) {
+            double want = Math.min(roots[i][1], crotch - rLimb[i]);
+            if (want < roots[i][1] || outsideTorso[i]) { // (a leg path that never ran through the torso starts at the crotch's middle)
                 double[] below = BodyShape.pointAtHeight(limbs[i], crotch + rLimb[i]);
                 int k = limbs[i].indexAt(rootArc[i]);
                 while (k > 0 && limbs[i].y[k] > want) {
                     k--;
                 }
                 rootArc[i] = limbs[i].s[k];
-                roots[i] = new double[]{below[0], want};
+                roots[i] = new double[]{BodyShape.runMiddle(m, below), want}; // over the middle of the leg
                 set(rootJoint[i], roots[i]);
             }
         }
         cutTouchingLimbs(limbs, roots, rootArc, rLimb, rTorso, spine, crotch);
         for (int side = 0; side < 2; side++) {
-            if (BodyShape.nearLoopCut(m, limbs[side], plan.loops)) {
+            loopArm[side] = BodyShape.nearLoopCut(m, limbs[side], plan.loops);
+            if (loopArm[side]) {
                 placeLoopArm(limbs[side], rootArc[side], rLimb[side], 4 + 4 * side);
             } else {
                 placeArm(limbs[side], rootArc[side], 4 + 4 * side);
@@ -180,8 +187,8 @@ final class Placement {
         for (int i = 0; i < 4; i++) {
             int r = rootJoint[i];
             double maxHalf = 2 * rLimb[i] + 2;
-            centre(r + 1, r, r + 2, maxHalf);
-            centre(r + 2, i < 2 ? r + 1 : r + 1, i < 2 ? r + 3 : r + 2, i < 2 ? maxHalf : 1.6 * rLimb[i] + 1);
+            centre(m, r + 1, r, r + 2, maxHalf);
+            centre(i < 2 && loopArm[i] ? drawn : m, r + 2, r + 1, i < 2 ? r + 3 : r + 2, i < 2 ? maxHalf : 1.6 * rLimb[i] + 1);
         }
         for (int side = 0; side < 2; side++) { // what a cut made up is unsure
             if (plan.alongBody[side]) {
@@ -330,19 +337,40 @@ final class Placement {
 
 
     /**
-     * An arm making a loop with the body: its wrist where it rejoins the body (one arm half width
-     * back from the cut that opened the loop), the hand's tip a hand's length (6% of the height)
-     * further on in the forearm's direction, over the body the hand lies on; the elbow at the bend.
+     * An arm making a loop with the body: the elbow at the bend; the wrist where the arm rejoins the
+     * body, a quarter of the forearm's width on from the middle of its cross-section through the
+     * lowest point of the hole; the hand's tip a hand's length (6% of the height) further on, over
+     * the body the hand lies on.
      */
     private void placeLoopArm(Trace t, double s0, double r, int j) {
-        double sT = t.length(), sW = Math.max(s0, sT - r);
-        double[] w = t.pointAt(sW), back = t.pointAt(Math.max(s0, sW - 0.06 * height));
-        double dx = w[0] - back[0], dy = w[1] - back[1], len = Math.max(1e-9, Math.hypot(dx, dy));
+        double sE = Math.max(s0, t.length() - r);
+        placeMiddle(t, s0, sE, 0.52, j + 1);
+        double[] elbow = {joints[2 * (j + 1)], joints[2 * (j + 1) + 1]}, hole = t.pointAt(sE);
+        for (double[] p : plan.loopEnds) {
+            if (Math.hypot(p[0] - hole[0], p[1] - hole[1]) < 0.1 * height) {
+                hole = p;
+            }
+        }
+        // the hole's lowest point is on the forearm's upper edge: the wrist is the middle of the
+        // forearm's cross-section there, between the hole and the outline below it
+        double dx = hole[0] - elbow[0], dy = hole[1] - elbow[1], len = Math.max(1e-9, Math.hypot(dx, dy));
+        double nx = -dy / len, ny = dx / len;
+        if (ny < 0) {
+            nx = -nx;
+            ny = -ny;
+        }
+        double[] start = {hole[0] + 0.5 * nx, hole[1] + 0.5 * ny};
+        double across = CentreLine.edge(m, start, nx, ny, 4 * r + 2);
+        double half = Double.isNaN(across) ? r : 0.5 * (across + 0.5);
+        double[] c = {hole[0] + half * nx, hole[1] + half * ny};
+        dx = c[0] - elbow[0];
+        dy = c[1] - elbow[1];
+        len = Math.max(1e-9, Math.hypot(dx, dy));
+        double[] w = {c[0] + 0.5 * half * dx / len, c[1] + 0.5 * half * dy / len}; // a little on, where the hand begins
         set(j + 2, w);
         set(j + 3, new double[]{w[0] + 0.06 * height * dx / len, w[1] + 0.06 * height * dy / len});
         confidence[j + 2] = 0.55;
         confidence[j + 3] = 0.35;
-        placeMiddle(t, s0, sW, 0.52, j + 1);
     }
 
     private void placeLeg(Trace t, double s0, int j) {
@@ -381,41 +409,6 @@ final class Placement {
     }
 
     /**
-     * A shoulder sits one arm half width below the top of the shoulder: where the outline above it
-     * is nearer than that (an arm hanging down leaves the torso low, at the armpit), it is moved up.
-     * The top is the first outline met going straight up from the shoulder (so a head above a gap
-     * does not count), between cells.
-     */
-    private double[] underShoulderTop(double[] p, double r) {
-        double up = CentreLine.edge(m, p, 0, -1, p[1]);
-        if (Double.isNaN(up)) {
-            return p;
-        }
-        double want = p[1] - up + r;
-        return want < p[1] ? new double[]{p[0], want} : p;
-    }
-
-    private boolean[] torso(double rOpen, int seed) {
-        int n = m.in.length;
-        boolean[] core = new boolean[n];
-        for (int i = 0; i < n; i++) {
-            core[i] = inside[i] >= rOpen;
-        }
-        float[] d = DistanceTransform.toNearest(core, m.w, m.h);
-        boolean[] opened = new boolean[n];
-        for (int i = 0; i < n; i++) {
-            opened[i] = m.in[i] && d[i] <= rOpen;
-        }
-        Components c = Components.of(opened, m.w, m.h);
-        int id = c.label[seed];
-        boolean[] t = new boolean[n];
-        for (int i = 0; i < n; i++) {
-            t[i] = id != 0 && c.label[i] == id;
-        }
-        return t;
-    }
-
-    /**
      * How many cells of path {@code a} (from its start) run along path {@code b}: one more than the
      * last index of {@code a} that lies within a fraction of the local half width of some cell of
      * {@code b} (two medial paths through the same limb may take neighbouring cells).
@@ -437,10 +430,10 @@ final class Placement {
         return last + 1;
     }
 
-    /** Moves joint {@code j} onto its limb's centre line, across the direction from joint {@code a} to joint {@code b}. */
-    private void centre(int j, int a, int b, double maxHalf) {
+    /** Moves joint {@code j} onto its limb's centre line in mask {@code on}, across the direction from joint {@code a} to joint {@code b}. */
+    private void centre(WorkMask on, int j, int a, int b, double maxHalf) {
         double[] p = {joints[2 * j], joints[2 * j + 1]};
-        set(j, CentreLine.snap(m, p, joints[2 * b] - joints[2 * a], joints[2 * b + 1] - joints[2 * a + 1], maxHalf));
+        set(j, CentreLine.snap(on, p, joints[2 * b] - joints[2 * a], joints[2 * b + 1] - joints[2 * a + 1], maxHalf));
     }
 
     private boolean inside(double[] p) {

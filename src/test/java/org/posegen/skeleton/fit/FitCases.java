@@ -131,6 +131,22 @@ final class FitCases {
         along.outline = 2;
         along.shirt = new Color(60, 90, 170);
         r.add(along);
+        SyntheticFigure hips = new SyntheticFigure("hands on hips, legs together", 520, 700, 640);
+        hips.armDown = 55;
+        hips.elbowBend = 75;
+        hips.lowerArm = 0.115; // the wrist at the torso's side, the hand over it (drawn under the torso)
+        hips.legSpread = 0;
+        hips.hipInset = 1.85;
+        hips.outline = 2;
+        hips.centreX = 250;
+        r.add(hips);
+        SyntheticFigure sides = new SyntheticFigure("arms against the sides, hands on the thighs", 380, 720, 660);
+        sides.armDown = 88;
+        sides.lowerArm = 0.17;
+        sides.legSpread = 2;
+        sides.outline = 1.5;
+        sides.shirt = new Color(200, 170, 40);
+        r.add(sides);
         return r;
     }
 }
