@@ -76,6 +76,10 @@ public final class CharacterOptions {
             throw new ParameterException(command.commandLine(), "--cell: " + e.getMessage());
         }
         var skeleton = rig == null && image != null ? FitCommand.fit(image, picture).rig() : RigIO.read(rigPath());
+        if (skeleton.boneCount() > org.posegen.skinning.Weights.MAX_BONES) { // the rig's fault, not the picture's
+            throw new org.posegen.io.InputException(rigPath(), "has " + skeleton.boneCount() + " bones; skinning binds at most "
+                    + org.posegen.skinning.Weights.MAX_BONES);
+        }
         try (StderrProgress p = StderrProgress.start("binding " + imagePath().getFileName() + " to " + skeleton.boneCount()
                 + " bones (" + skinning.id() + " skinning)", 0)) {
             return RiggedCharacter.bind(picture, skeleton, settings());

@@ -42,16 +42,7 @@ public final class Home {
 
     /** Folders a pose NAME is looked up in, in order: the working folder's poses/, the shipped ones, the user's. */
     public static List<Path> poseFolders() {
-        List<Path> r = new ArrayList<>();
-        Path local = Path.of("poses").toAbsolutePath();
-        if (Files.isDirectory(local)) {
-            r.add(local);
-        }
-        if (!r.contains(storedPoses().toAbsolutePath())) {
-            r.add(storedPoses().toAbsolutePath());
-        }
-        r.add(userPoses());
-        return r;
+        return lookupFolders(Path.of("poses"), storedPoses(), userPoses());
     }
 
     /** The user's own clip folder ({@code ~/.posegen/clips}, or the property {@code posegen.userClips}; it may not exist). */
@@ -62,16 +53,20 @@ public final class Home {
 
     /** Folders a clip NAME is looked up in, in order: the working folder's poses/clips, the shipped ones, the user's. */
     public static List<Path> clipFolders() {
+        return lookupFolders(Path.of("poses", "clips"), storedPoses().resolve("clips"), userClips());
+    }
+
+    /** The working folder's {@code local} when it exists, the shipped folder (once), the user's folder. */
+    private static List<Path> lookupFolders(Path local, Path shipped, Path user) {
         List<Path> r = new ArrayList<>();
-        Path local = Path.of("poses", "clips").toAbsolutePath();
-        if (Files.isDirectory(local)) {
-            r.add(local);
+        Path here = local.toAbsolutePath();
+        if (Files.isDirectory(here)) {
+            r.add(here);
         }
-        Path shipped = storedPoses().resolve("clips").toAbsolutePath();
-        if (!r.contains(shipped)) {
-            r.add(shipped);
+        if (!r.contains(shipped.toAbsolutePath())) {
+            r.add(shipped.toAbsolutePath());
         }
-        r.add(userClips());
+        r.add(user);
         return r;
     }
 }

@@ -63,6 +63,7 @@ class CommandBoundsTest {
                     "--out", dir.resolve("w.csv").toString());
             assertEquals(1, cli.exit, cli.err);
             assertTrue(cli.err.contains("1200 bones; skinning binds at most 1000"), cli.err);
+            assertTrue(cli.err.contains("big.rig.json: has 1200 bones"), "names the rig, not the picture: " + cli.err);
             assertFalse(cli.err.contains("--cell"), cli.err);
         }
         assertFalse(Files.exists(dir.resolve("w.csv")));

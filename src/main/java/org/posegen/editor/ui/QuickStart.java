@@ -19,7 +19,7 @@ final class QuickStart {
     static String text(ActionRegistry actions) {
         List<String> l = new ArrayList<>();
         l.add("1. " + menuItem(actions, "File", "file.import") + ", or drop a PNG onto the window.");
-        l.add("   The biped skeleton is placed over the character.");
+        l.add("   The biped skeleton is fitted to the character (red joints: check them).");
         l.add("2. Fit it: with " + named(actions, "tool.move") + ", drag the yellow control points onto the");
         l.add("   joints; drag a bone's middle to move it with its children.");
         l.add("3. The picture is bound to the bones by itself after every drag (\"Binding…\");");
