@@ -13,7 +13,6 @@ import org.posegen.editor.edit.PartsOnEdit;
 import org.posegen.parts.PartBrush;
 import org.posegen.parts.PartCut;
 import org.posegen.parts.PartMap;
-import org.posegen.parts.PartMapImage;
 import org.posegen.parts.PartRelabel;
 import org.posegen.parts.PartedCharacter;
 import org.posegen.scene.RiggedCharacter;
@@ -57,7 +56,9 @@ public final class BodyParts implements AutoCloseable {
     private boolean tinted;
     private short[] work; // a brush stroke's labels while it is drawn
     private int strokePart = -1;
+    private final TintedPicture tint = new TintedPicture();
     private BufferedImage tintedPicture;
+    private boolean tintStale;
 
     BodyParts(EditorSession session, Executor editorThread) {
         this.session = session;
@@ -302,14 +303,16 @@ public final class BodyParts implements AutoCloseable {
         if (m == null) {
             return null;
         }
-        if (tintedPicture == null) {
-            BufferedImage p = doc().picture();
-            short[] labels = work != null ? work : m.labels();
-            int[] tinted = PartMapImage.tint(pixels(p), labels, 0);
-            outline(tinted, labels, p.getWidth(), p.getHeight());
-            tintedPicture = image(tinted, p);
+        if (tintStale || tintedPicture == null) {
+            tintedPicture = tint.of(doc().picture(), work != null ? work : m.labels());
+            tintStale = false;
         }
         return tintedPicture;
+    }
+
+    /** Grows whenever the pixels of {@link #tintedPicture()} changed (it is the same image, brought up to date in place). */
+    public int tintedVersion() {
+        return tint.version();
     }
 
     /** The part of the picture's pixel under (x, y) in picture pixels, or -1 (also while the map is made). */
@@ -416,41 +419,12 @@ public final class BodyParts implements AutoCloseable {
     }
 
     private void changed() {
-        tintedPicture = null;
+        tintStale = true;
     }
 
     /** Stops the background cutting. */
     @Override
     public void close() {
         cutter.close();
-    }
-
-    /**
-     * Draws the lines between two parts in white (each pixel whose right or lower neighbour is in
-     * another part, alpha kept), so where two parts meet is legible whatever their colours (the
-     * torso's red tint barely shows on a red shirt).
-     */
-    private static void outline(int[] argb, short[] labels, int w, int h) {
-        for (int y = 0; y < h; y++) {
-            for (int x = 0; x < w; x++) {
-                int i = y * w + x;
-                short l = labels[i];
-                boolean edge = l >= 0 && (x + 1 < w && labels[i + 1] >= 0 && labels[i + 1] != l
-                        || y + 1 < h && labels[i + w] >= 0 && labels[i + w] != l);
-                if (edge) {
-                    argb[i] |= 0x00FFFFFF;
-                }
-            }
-        }
-    }
-
-    private static int[] pixels(BufferedImage img) {
-        return img.getRGB(0, 0, img.getWidth(), img.getHeight(), null, 0, img.getWidth());
-    }
-
-    private static BufferedImage image(int[] argb, BufferedImage like) {
-        BufferedImage out = new BufferedImage(like.getWidth(), like.getHeight(), BufferedImage.TYPE_INT_ARGB);
-        out.setRGB(0, 0, like.getWidth(), like.getHeight(), argb, 0, like.getWidth());
-        return out;
     }
 }

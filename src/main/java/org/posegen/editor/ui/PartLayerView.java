@@ -45,6 +45,7 @@ final class PartLayerView {
     private PartedCharacter coming; // the parts being uploaded into next
     private int comingDone;
     private BufferedImage mainPicture;
+    private int mainVersion;
     private float[][] heat;
     private PartedCharacter heatOf;
     private int heatBone;
@@ -80,9 +81,10 @@ final class PartLayerView {
         PartedCharacter pc = parts.shown();
         BufferedImage main = parts.tintedPicture();
         BufferedImage want = main != null ? main : picture;
-        if (want != mainPicture) {
+        if (want != mainPicture || main != null && parts.tintedVersion() != mainVersion) { // the tint changes in place
             r.setPicture(gl, want);
             mainPicture = want;
+            mainVersion = parts.tintedVersion();
         }
         if (pc == null || pc == drawn) {
             coming = null; // no parts now, or back to those drawn before the others were done
