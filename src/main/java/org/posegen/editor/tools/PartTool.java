@@ -6,9 +6,9 @@ import org.posegen.parts.PartMap;
 
 /**
  * What the two body-part tools share ({@link PartBrushTool}, {@link PartCutTool}): they work on the
- * rest picture (fit mode), within a radius in screen pixels shown as a circle, with the hand cursor,
- * name the part under the mouse for the status bar, and say so in their hint when the body parts are
- * off or still being cut (they then do nothing).
+ * rest picture (fit mode), within a radius in screen pixels shown as a circle, with the hand cursor
+ * over a part (the wait cursor while the parts are cut), name the part under the mouse for the status
+ * bar, and say so in their hint when the body parts are off or still being cut (they then do nothing).
  */
 public abstract class PartTool extends Tool {
     /** The smallest and largest radius, screen pixels. */
@@ -68,9 +68,17 @@ public abstract class PartTool extends Tool {
     /** The hint's text while the parts are on, after the label. */
     protected abstract String howTo();
 
+    /** The hand over a part, the wait cursor while the parts are being cut, else the arrow. */
     @Override
     public final CursorKind hoverCursor(ToolContext c, Pointer p) {
-        return CursorKind.HAND;
+        BodyParts parts = c.model().parts();
+        if (!parts.on()) {
+            return CursorKind.DEFAULT;
+        }
+        if (parts.map() == null) {
+            return CursorKind.WAIT;
+        }
+        return parts.partAt(c.camera().toPictureX(p.x()), c.camera().toPictureY(p.y())) >= 0 ? CursorKind.HAND : CursorKind.DEFAULT;
     }
 
     @Override

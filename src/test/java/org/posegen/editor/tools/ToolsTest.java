@@ -248,7 +248,10 @@ class ToolsTest {
         brush.pressed(context, at(200, 60));
         assertFalse(model.parts().brushing(), "meanwhile the brush does nothing");
         assertEquals("Part here: – (cutting…)", brush.pointerNote(context, 200, 160));
+        assertEquals(CursorKind.WAIT, brush.hoverCursor(context, at(200, 160)), "the wait cursor meanwhile");
         awaitMap();
+        assertEquals(CursorKind.HAND, brush.hoverCursor(context, at(200, 160)), "the hand over a part");
+        assertEquals(CursorKind.DEFAULT, brush.hoverCursor(context, at(5, 5)), "the arrow over the background");
         assertEquals("Part here: torso", brush.pointerNote(context, 200, 160), "the status bar names the part under the mouse");
         assertEquals("Part here: – (no picture)", brush.pointerNote(context, 5, 5));
         int head = model.parts().partAt(200, 60), torso = model.parts().partAt(200, 160);
