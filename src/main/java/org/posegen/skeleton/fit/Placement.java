@@ -300,7 +300,11 @@ final class Placement {
         confidence[j + 3] = 0.9;
         double len = sT - s0;
         double a = sT - 0.45 * len, b = sT - 0.03 * height;
-        int ia = t.indexAt(a), ib = Math.max(ia, t.indexAt(b));
+        int ia = t.indexAt(a), ib = Math.max(ia, t.indexAt(b)), widest = ia;
+        for (int i = ia; i < t.size(); i++) {
+            widest = t.r[i] > t.r[widest] ? i : widest;
+        }
+        ib = Math.min(ib, widest); // not past the hand's widest point, into its tapering tip
         double rMin = Double.MAX_VALUE;
         for (int i = ia; i <= ib; i++) {
             rMin = Math.min(rMin, t.r[i]);
@@ -382,7 +386,7 @@ final class Placement {
         int ia = (int) f[0];
         double shown = ia > from && ia < iT ? evidence(f[1], 0.025 * height, 0.008 * height) : 0;
         // the ankle at the corner where the lower leg's line meets the foot's (when it is inside)
-        double[] corner = shown > 0 ? t.corner(from, ia, iT - 2) : null;
+        double[] corner = shown > 0 ? t.corner(t.s[from], f[2], sT - t.medianWidth(f[2], sT), 3 + 0.25 * t.r[ia]) : null;
         if (corner != null && !inside(corner)) {
             corner = null;
         }

@@ -1,18 +1,24 @@
 package org.posegen.skeleton.fit;
 
 /**
- * A medial path as a polyline in cell coordinates (cell centres at i + 0.5), lightly smoothed,
- * with each point's distance to the outline (the limb's half width there) and its arc length.
+ * A medial path as a polyline in cell coordinates (cell centres at i + 0.5), lightly smoothed and
+ * moved onto the limb's centre line between cells, with each point's distance to the outline (the
+ * limb's half width there) and its arc length. The path's cells come from the working grid, but its
+ * points follow the cells' coverage, so a picture drawn at another size, whose mask differs by a
+ * cell here and there, gives nearly the same points.
  */
 final class Trace {
     final int[] cells;
     final double[] x, y, r, s;
+    /** How surely each point lies on a limb's centre line, 0..1: 1 where its chord across the path is a limb's, 0 at a junction. */
+    final double[] onLine;
 
     Trace(int[] cells, WorkMask m, float[] inside) {
         this.cells = cells;
         int n = cells.length;
         double[] rx = new double[n], ry = new double[n];
         r = new double[n];
+        onLine = new double[n];
         for (int i = 0; i < n; i++) {
             rx[i] = cells[i] % m.w + 0.5;
             ry[i] = cells[i] / m.w + 0.5;
@@ -20,9 +26,71 @@ final class Trace {
         }
         x = smooth(rx, 2);
         y = smooth(ry, 2);
+        onCentreLine(m);
         s = new double[n];
         for (int i = 1; i < n; i++) {
             s[i] = s[i - 1] + Math.hypot(x[i] - x[i - 1], y[i] - y[i - 1]);
+        }
+    }
+
+    /**
+     * Moves each point across the path onto the limb's centre line: the middle of its chord across
+     * the path, between cells ({@link CentreLine}), so the points move smoothly with the outline
+     * instead of from cell to cell. Where the chord is wider than the point's distance to the
+     * outline (also between cells, the nearest of many directions) by more than the cells'
+     * rounding (across a body that is taller than wide, at a junction, a hand or the bend of a foot)
+     * the path's own cell is kept, blended over a band ({@link #onLine}). The half widths stay the
+     * cells' own distances, which the decisions about the body's shape compare.
+     */
+    private void onCentreLine(WorkMask m) {
+        int n = x.length;
+        double[] cx = x.clone(), cy = y.clone();
+        for (int i = 0; i < n; i++) {
+            int a = Math.max(0, i - 3), b = Math.min(n - 1, i + 3);
+            double dx = cx[b] - cx[a], dy = cy[b] - cy[a], len = Math.hypot(dx, dy);
+            if (len < 1e-9) {
+                continue;
+            }
+            double nx = -dy / len, ny = dx / len, rE = r[i], max = 2 * rE + 2;
+            double[] p = {cx[i], cy[i]};
+            if (CentreLine.coverage(m, p[0], p[1]) < 0.5) {
+                continue;
+            }
+            double e1 = CentreLine.edge(m, p, nx, ny, max), e2 = CentreLine.edge(m, p, -nx, -ny, max);
+            double rC = Double.isNaN(e1) || Double.isNaN(e2) ? Double.POSITIVE_INFINITY : (e1 + e2) / 2 + 0.5;
+            double rD = rC - rE <= 1 ? rE : nearestOutline(m, p, rE + 1, rE); // off a limb, compared with the distance between cells
+            double t = Placement.clamp((2 + 0.1 * rD - (rC - rD)) / (1 + 0.1 * rD)); // 1 up to a cell wider, 0 from 2 cells and a tenth wider
+            double wt = t * t * (3 - 2 * t), shift = wt == 0 ? 0 : wt * (e1 - e2) / 2;
+            x[i] = cx[i] + shift * nx;
+            y[i] = cy[i] + shift * ny;
+            onLine[i] = wt;
+        }
+    }
+
+    /**
+     * The distance from {@code p} to the outline, between cells: the nearest of the crossings in
+     * 32 directions, counted as the distance transform counts (half a cell beyond the outline);
+     * {@code fallback} when no direction reaches the outline within {@code max} (the cell's own
+     * distance bounds it, so that is all that needs searching).
+     */
+    private static double nearestOutline(WorkMask m, double[] p, double max, double fallback) {
+        double best = Double.POSITIVE_INFINITY;
+        for (int k = 0; k < RAYS; k++) {
+            double e = CentreLine.edge(m, p, COS[k], SIN[k], Math.min(max, best));
+            if (!Double.isNaN(e)) {
+                best = Math.min(best, e);
+            }
+        }
+        return best == Double.POSITIVE_INFINITY ? fallback : best + 0.5;
+    }
+
+    private static final int RAYS = 32;
+    private static final double[] COS = new double[RAYS], SIN = new double[RAYS];
+
+    static {
+        for (int k = 0; k < RAYS; k++) {
+            COS[k] = Math.cos(2 * Math.PI * k / RAYS);
+            SIN[k] = Math.sin(2 * Math.PI * k / RAYS);
         }
     }
 
@@ -128,15 +196,15 @@ final class Trace {
     }
 
     /**
-     * The arc length of a corner near index {@code ic}: straight lines fitted to the path before
-     * ({@code i0} to a little before {@code ic}) and after it (a little after {@code ic} to
-     * {@code i1}) meet at the corner: its position and the arc length of its nearest path point
-     * ({x, y, arc}); on too short a side or nearly parallel lines, null. The lines use many cells, so the corner moves
+     * A corner near arc length {@code centre}: straight lines fitted to the path before it (from
+     * arc {@code from} to {@code gap} before the corner) and after it ({@code gap} after the corner
+     * to arc {@code to}) meet at the corner: its position and the arc length of its nearest path
+     * point ({x, y, arc}); on too short a side or nearly parallel lines, null. The points fade in
+     * and out of each line over a cell of arc, and the lines use many cells, so the corner moves
      * smoothly with the outline instead of from path cell to path cell.
      */
-    double[] corner(int i0, int ic, int i1) {
-        int gap = 3;
-        double[] a = line(i0, ic - gap), b = line(ic + gap, i1);
+    double[] corner(double from, double centre, double to, double gap) {
+        double[] a = line(from, centre - gap), b = line(centre + gap, to);
         if (a == null || b == null) {
             return null;
         }
@@ -146,8 +214,8 @@ final class Trace {
         }
         double t = ((b[0] - a[0]) * b[3] - (b[1] - a[1]) * b[2]) / cross;
         double px = a[0] + t * a[2], py = a[1] + t * a[3];
-        double bestD = Double.MAX_VALUE, arc = s[ic];
-        for (int i = Math.max(0, i0); i < Math.min(s.length - 1, i1); i++) {
+        double bestD = Double.MAX_VALUE, arc = centre;
+        for (int i = Math.max(0, indexAt(from)); i < Math.min(s.length - 1, indexAt(to) + 1); i++) {
             double ex = x[i + 1] - x[i], ey = y[i + 1] - y[i], l2 = ex * ex + ey * ey;
             double u = l2 <= 0 ? 0 : Math.max(0, Math.min(1, ((px - x[i]) * ex + (py - y[i]) * ey) / l2));
             double d = Math.hypot(x[i] + u * ex - px, y[i] + u * ey - py);
@@ -159,27 +227,33 @@ final class Trace {
         return new double[]{px, py, arc};
     }
 
-    /** A line fitted to the points i0..i1 (their centre and principal direction), or null for fewer than 3 points. */
-    private double[] line(int i0, int i1) {
-        i0 = Math.max(0, i0);
-        i1 = Math.min(s.length - 1, i1);
-        int n = i1 - i0 + 1;
-        if (n < 3) {
+    /**
+     * A line fitted to the points with arc length between {@code lo} and {@code hi} (their
+     * weighted centre and principal direction; each point fades in over a cell of arc at either
+     * end, and counts as surely as it lies on a centre line), or null when the points weigh less than three.
+     */
+    private double[] line(double lo, double hi) {
+        double cx = 0, cy = 0, sum = 0;
+        int i0 = indexAt(lo - 1), i1 = Math.min(s.length - 1, indexAt(hi + 1) + 1);
+        double[] w = new double[i1 - i0 + 1];
+        for (int i = i0; i <= i1; i++) {
+            double wt = Placement.clamp(s[i] - lo + 0.5) * Placement.clamp(hi - s[i] + 0.5) * onLine[i];
+            w[i - i0] = wt;
+            cx += wt * x[i];
+            cy += wt * y[i];
+            sum += wt;
+        }
+        if (sum < 3) {
             return null;
         }
-        double cx = 0, cy = 0;
-        for (int i = i0; i <= i1; i++) {
-            cx += x[i];
-            cy += y[i];
-        }
-        cx /= n;
-        cy /= n;
+        cx /= sum;
+        cy /= sum;
         double sxx = 0, sxy = 0, syy = 0;
         for (int i = i0; i <= i1; i++) {
-            double dx = x[i] - cx, dy = y[i] - cy;
-            sxx += dx * dx;
-            sxy += dx * dy;
-            syy += dy * dy;
+            double dx = x[i] - cx, dy = y[i] - cy, wt = w[i - i0];
+            sxx += wt * dx * dx;
+            sxy += wt * dx * dy;
+            syy += wt * dy * dy;
         }
         double angle = 0.5 * Math.atan2(2 * sxy, sxx - syy);
         return new double[]{cx, cy, Math.cos(angle), Math.sin(angle)};

@@ -202,16 +202,14 @@ class BipedFitTest {
     }
 
     /**
-     * Twice the joints within 2 px on eleven of the fifteen pictures; on the other four the largest joint
-     * difference measured is below 5 px, which is asserted (about a working cell of the larger
-     * picture: the kid's shoulder 3.3 px, the pictogram's head top 2.1 px, the small picture's
-     * wrists 2.2 px, the thin figure's ankles 4.6 px, where the resampled outline takes the medial
-     * path through a neighbouring cell).
+     * Every picture drawn at twice its size (bilinear) gives twice the joints within 2 px, but two
+     * (measured: the kid's left shoulder 3.4 px, the small picture's wrists 2.2 px; asserted within
+     * 5 px): a shoulder sits one arm half width inside where the arm's path leaves the opened torso,
+     * a region of whole cells, and the wrist where the cells' own widths narrow.
      */
     @Test
     void twiceTheScaleGivesTwiceTheJointsWithinTwoPixels() {
-        List<String> withinFive = List.of("kid (clip art)", "pictogram man (clip art)", "small picture, arms 20",
-                "thin, long legs, large picture");
+        List<String> withinFive = List.of("kid (clip art)", "small picture, arms 20");
         for (int i = 0; i < cases.size(); i++) {
             BufferedImage p = cases.get(i).picture();
             BufferedImage big = blank(2 * p.getWidth(), 2 * p.getHeight());
