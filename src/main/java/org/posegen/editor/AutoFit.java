@@ -1,7 +1,6 @@
 package org.posegen.editor;
 
 import java.awt.image.BufferedImage;
-import java.util.ArrayList;
 import java.util.List;
 
 import org.posegen.skeleton.BoneData;
@@ -13,8 +12,9 @@ import org.posegen.skeleton.fit.FitResult;
 
 /**
  * The editor's automatic fit: the biped fitted to a picture ({@link BipedFit}) put in place of a
- * rig that is the biped (its 19 bones by name and parent), each bone keeping its reach and draw
- * order. Used on import (where a failure falls back to the rig placed over the picture, with a
+ * rig that holds the biped (its 19 bones by name and parent), each bone keeping its reach and draw
+ * order; the rig's other bones (a tail, a weapon, fingers) are carried along with their parents,
+ * keeping their place in the parent's frame, turned and scaled as the parent is. Used on import (where a failure falls back to the rig placed over the picture, with a
  * notice) and by Skeleton ▸ Auto-fit. Stateless; positions in picture pixels; runs on the caller's
  * thread (about 0.1 s).
  */
@@ -75,23 +75,47 @@ public final class AutoFit {
     }
 
     private static Outcome fitted(FitResult fit, SkeletonData current) {
-        List<BoneData> bones = new ArrayList<>();
-        for (int b = 0; b < current.boneCount(); b++) {
-            BoneData f = fit.rig().bone(fit.rig().indexOf(current.bone(b).name()));
-            bones.add(current.bone(b).withPositions(f.startX(), f.startY(), f.endX(), f.endY()));
+        BoneData[] bones = new BoneData[current.boneCount()];
+        double[][] moves = new double[current.boneCount()][]; // each bone's move from its old place to its new one
+        for (int k = 0; k < current.boneCount(); k++) { // parents first
+            int b = current.preorder(k);
+            BoneData old = current.bone(b);
+            int f = fit.rig().indexOf(old.name());
+            if (f >= 0) {
+                BoneData n = fit.rig().bone(f);
+                bones[b] = old.withPositions(n.startX(), n.startY(), n.endX(), n.endY());
+                moves[b] = similarity(old, n);
+            } else { // an extra bone (a tail, a weapon, a finger) goes along with its parent
+                double[] m = moves[b] = moves[old.parent()];
+                bones[b] = old.withPositions(m[0] + m[2] * old.startX() - m[3] * old.startY(), m[1] + m[3] * old.startX() + m[2] * old.startY(),
+                        m[0] + m[2] * old.endX() - m[3] * old.endY(), m[1] + m[3] * old.endX() + m[2] * old.endY());
+            }
         }
-        SkeletonData rig = current.withBones(bones);
+        SkeletonData rig = current.withBones(List.of(bones));
         FitCheck check = FitCheck.of(fit);
         String unsure = check.notice(rig);
-        return new Outcome(rig, check, "Skeleton fitted to the picture. " + (unsure != null ? unsure
+        int extra = current.boneCount() - Biped.BONES.size();
+        return new Outcome(rig, check, "Skeleton fitted to the picture" + (extra > 0 ? " (its " + extra
+                + " bone(s) beyond the biped's carried along with their parents)" : "") + ". " + (unsure != null ? unsure
                 : "The fit is sure of every joint; drag a yellow point to correct one"), true);
     }
 
-    /** Why {@code rig} is not the biped (its bones and parents by name), or null when it is. */
+    /**
+     * The turn, uniform scale and shift that carry bone {@code a}'s start and end onto {@code b}'s,
+     * as {tx, ty, c, s} with p' = (tx + c x - s y, ty + s x + c y); a shift alone for a zero-length bone.
+     */
+    private static double[] similarity(BoneData a, BoneData b) {
+        double ax = a.endX() - a.startX(), ay = a.endY() - a.startY(), bx = b.endX() - b.startX(), by = b.endY() - b.startY();
+        double l2 = ax * ax + ay * ay;
+        double c = l2 < 1e-12 ? 1 : (ax * bx + ay * by) / l2, s = l2 < 1e-12 ? 0 : (ax * by - ay * bx) / l2;
+        return new double[]{b.startX() - (c * a.startX() - s * a.startY()), b.startY() - (s * a.startX() + c * a.startY()), c, s};
+    }
+
+    /**
+     * Why {@code rig} does not hold the biped (its 19 bones by name, each hanging from the biped's
+     * parent), or null when it does; bones beyond those may hang anywhere.
+     */
     static String notBiped(SkeletonData rig) {
-        if (rig.boneCount() != Biped.BONES.size()) {
-            return "this rig has " + rig.boneCount() + " bones, not the biped's " + Biped.BONES.size();
-        }
         for (int b = 0; b < Biped.BONES.size(); b++) {
             String name = Biped.BONES.get(b);
             int i = rig.indexOf(name);

@@ -125,12 +125,67 @@ class AutoFitSessionTest {
         assertThrows(FitException.class, () -> model.rigOperations().autoFit());
         assertEquals("Undo Import picture square.png", model.undoName(), "nothing changed");
         model.undo();
-        model.setMode(Mode.FIT);
-        model.selectBone(model.rig().indexOf("hand_l"));
-        model.rigOperations().addBone();
+        java.util.List<org.posegen.skeleton.BoneData> bones = new java.util.ArrayList<>(model.rig().bones());
+        int foot = model.rig().indexOf("foot_l");
+        bones.set(foot, bones.get(foot).withName("shoe_l"));
+        model.rigOperations().replaceRig(model.rig().withBones(bones), "Rename");
         IllegalStateException e = assertThrows(IllegalStateException.class, () -> model.rigOperations().autoFit());
-        assertTrue(e.getMessage().contains("20 bones, not the biped's 19"), e.getMessage());
-        assertEquals(before.boneCount() + 1, model.rig().boneCount());
+        assertTrue(e.getMessage().contains("this rig has no bone foot_l"), e.getMessage());
+        assertEquals("Undo Rename", model.undoName(), "nothing changed");
+        assertEquals(before.boneCount(), model.rig().boneCount());
+    }
+
+    /**
+     * A rig with bones beyond the biped's (a tail on the spine, a sword in the right hand and its
+     * tip on the sword) is fitted: the biped's bones go where the fit puts them, and every other bone
+     * keeps its place in its parent's frame (turned and scaled as the parent), in one undo step.
+     */
+    @Test
+    void autoFitCarriesTheBonesBeyondTheBipedAlongWithTheirParents() throws Exception {
+        Path kid = Files.copy(KID, dir.resolve("kid.png"));
+        FitResult fit = BipedFit.fit(PictureIO.read(kid));
+        model.loader().importPicture(kid);
+        SkeletonData moved = SkeletonEdits.placeOver(model.rig(), new double[]{0, 0, 320, 414}, new double[]{30, 10, 300, 400});
+        java.util.List<org.posegen.skeleton.BoneData> bones = new java.util.ArrayList<>(moved.bones());
+        int spine = moved.indexOf("spine"), hand = moved.indexOf("hand_r");
+        bones.add(new org.posegen.skeleton.BoneData("tail", spine, 150, 200, 120, 260, 1, 0));
+        bones.add(new org.posegen.skeleton.BoneData("sword", hand, 280, 200, 300, 120, 1.5, 3));
+        bones.add(new org.posegen.skeleton.BoneData("sword_tip", bones.size() - 1, 300, 120, 305, 90, 1, 3));
+        SkeletonData withExtras = moved.withBones(bones);
+        model.rigOperations().replaceRig(withExtras, "Extras");
+        AutoFit.Outcome out = model.rigOperations().autoFit();
+        assertTrue(out.fitted() && out.notice().contains("3 bone(s) beyond the biped's"), out.notice());
+        assertEquals("Undo Auto-fit", model.undoName());
+        SkeletonData rig = model.rig();
+        assertEquals(withExtras.boneCount(), rig.boneCount());
+        assertJointsAre(Biped.joints(fit.rig()), rig);
+        for (String name : List.of("tail", "sword", "sword_tip")) {
+            int b = rig.indexOf(name), parent = rig.bone(b).parent();
+            assertEquals(withExtras.bone(withExtras.indexOf(name)).parent(), parent, name + "'s parent");
+            double[] was = inFrameOf(withExtras.bone(parent), withExtras.bone(b)), now = inFrameOf(rig.bone(parent), rig.bone(b));
+            for (int i = 0; i < 4; i++) {
+                assertEquals(was[i], now[i], 1e-9, name + " in its parent's frame");
+            }
+            assertEquals(withExtras.bone(b).reach(), rig.bone(b).reach());
+            assertEquals(withExtras.bone(b).order(), rig.bone(b).order());
+        }
+        double scale = rig.bone(rig.indexOf("hand_r")).length() / withExtras.bone(hand).length();
+        assertEquals(scale * withExtras.bone(withExtras.indexOf("sword")).length(), rig.bone(rig.indexOf("sword")).length(), 1e-9);
+        model.undo();
+        assertEquals(withExtras.bones(), model.rig().bones());
+    }
+
+    /** A bone's start and end in the frame of {@code parent}: along it and across it, in parent lengths. */
+    private static double[] inFrameOf(org.posegen.skeleton.BoneData parent, org.posegen.skeleton.BoneData bone) {
+        double dx = parent.endX() - parent.startX(), dy = parent.endY() - parent.startY(), l2 = dx * dx + dy * dy;
+        double[] r = new double[4];
+        double[] p = {bone.startX(), bone.startY(), bone.endX(), bone.endY()};
+        for (int i = 0; i < 2; i++) {
+            double vx = p[2 * i] - parent.startX(), vy = p[2 * i + 1] - parent.startY();
+            r[2 * i] = (vx * dx + vy * dy) / l2;
+            r[2 * i + 1] = (dx * vy - dy * vx) / l2;
+        }
+        return r;
     }
 
     private static void assertWarningColoursOn(FitResult fit, EditorSession model) {
