@@ -2,13 +2,19 @@ package org.posegen.parts;
 
 /**
  * Keeps each part in one piece: every 8-connected piece of a part but its largest goes to the part
- * that borders it most (a piece bordering no other part, an island of the picture, stays).
+ * that borders it most (a piece bordering no other part, an island of the picture, stays; so does a
+ * piece holding an anchored pixel, such as the body part's coat below a forearm laid across it).
  */
 final class PartCleanup {
     private PartCleanup() {
     }
 
     static void keepConnected(short[] labels, int w, int h, int parts) {
+        keepConnected(labels, w, h, parts, null);
+    }
+
+    /** As {@link #keepConnected(short[], int, int, int)}, but pieces with a pixel where {@code anchored} is true stay. */
+    static void keepConnected(short[] labels, int w, int h, int parts, boolean[] anchored) {
         int[] comp = new int[labels.length];
         java.util.Arrays.fill(comp, -1);
         int[] queue = new int[labels.length];
@@ -68,6 +74,9 @@ final class PartCleanup {
             java.util.Arrays.fill(border, 0);
             short own = labels[piece[2]];
             int[] members = java.util.Arrays.copyOfRange(order1, piece[3], piece[3] + piece[1]);
+            if (anchored != null && java.util.Arrays.stream(members).anyMatch(u -> anchored[u])) {
+                continue;
+            }
             for (int u : members) {
                 int ux = u % w, uy = u / w;
                 for (int dy = -1; dy <= 1; dy++) {

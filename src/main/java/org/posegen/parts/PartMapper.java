@@ -52,29 +52,33 @@ public final class PartMapper {
             throw new IllegalArgumentException("picture of " + width + "x" + height + " needs " + (long) width * height
                     + " pixels, got " + argb.length);
         }
-        Grid g = new Grid(argb, width, height);
+        PartGrid g = new PartGrid(argb, width, height);
         float[] edge = g.edges();
-        short[] cellLabel = grow(g, edge, groups, (float) edgeCost);
         double[] radius = new double[groups.partCount()];
         for (int p = 1; p < radius.length; p++) {
             double[] j = groups.joint(p);
             double d = distanceToTransparent(argb, width, height, g.threshold, j[0], j[1], 2 * sigma / 1.3);
             radius[p] = Math.max(0.5 * sigma, Math.min(2 * sigma, 1.3 * d));
         }
+        LimbReach reach = LimbReach.of(g, groups, radius);
+        boolean[] torsoSeed = new boolean[g.opaque.length];
+        short[] cellLabel = grow(g, edge, groups, (float) edgeCost, reach, TorsoCore.of(g, groups, reach), torsoSeed);
         double[] box = groups.rig().bounds();
         int inkCells = (int) Math.ceil(Math.hypot(box[2] - box[0], box[3] - box[1]) / INK_FRACTION / g.factor);
         giveOutlinesToTheFront(g, edge, cellLabel, groups, inkCells, radius);
         fillUnreached(g, cellLabel);
         short[] labels = new short[width * height];
+        boolean[] anchored = new boolean[width * height];
         int f = g.factor;
         for (int y = 0; y < height; y++) {
             int row = (y / f + 1) * g.stride + 1;
             for (int x = 0; x < width; x++) {
-                int i = y * width + x;
-                labels[i] = (argb[i] >>> 24) == 0 ? PartMap.NONE : cellLabel[row + x / f];
+                int i = y * width + x, c = row + x / f;
+                labels[i] = (argb[i] >>> 24) == 0 ? PartMap.NONE : cellLabel[c];
+                anchored[i] = labels[i] == 0 && torsoSeed[c];
             }
         }
-        PartCleanup.keepConnected(labels, width, height, groups.partCount());
+        PartCleanup.keepConnected(labels, width, height, groups.partCount(), anchored);
         return new PartMap(width, height, labels, groups, radius);
     }
 
@@ -91,7 +95,7 @@ public final class PartMapper {
      * with the front part while the light side of the line stays. Not on the silhouette (a part's own outline against the background stays its
      * own) and not near the joint of the two parts (there they blend).
      */
-    private static void giveOutlinesToTheFront(Grid g, float[] edge, short[] label, PartGroups groups, int width,
+    private static void giveOutlinesToTheFront(PartGrid g, float[] edge, short[] label, PartGroups groups, int width,
                                                double[] radius) {
         int s = g.stride;
         int[] step = {1, -1, s, -s};
@@ -148,19 +152,36 @@ public final class PartMapper {
     }
 
     /** The multi-source Dijkstra of the class comment: a part label per padded cell (NONE where unreached). */
-    private static short[] grow(Grid g, float[] edge, PartGroups groups, float edgeCost) {
+    private static short[] grow(PartGrid g, float[] edge, PartGroups groups, float edgeCost, LimbReach reach, TorsoCore torso,
+                                boolean[] torsoSeed) {
+        boolean[] core = torso.cells();
         int cells = g.opaque.length;
         float[] dist = new float[cells];
         Arrays.fill(dist, Float.POSITIVE_INFINITY);
         short[] label = new short[cells];
         Arrays.fill(label, PartMap.NONE);
         FloatIntHeap heap = new FloatIntHeap(4096);
+        for (int i = 0; i < cells; i++) {
+            if (core[i]) {
+                dist[i] = 0;
+                label[i] = 0;
+                heap.push(0, i);
+            }
+        }
         SkeletonData rig = groups.rig();
         double[] seg = rig.restSegments(new double[4 * rig.boneCount()]);
         for (int b = 0; b < rig.boneCount(); b++) {
-            boolean trunk = rig.bone(b).parent() >= 0 && groups.partOf(b) == 0;
-            seed(g, edge, edgeCost, trunk, seg[4 * b], seg[4 * b + 1], seg[4 * b + 2], seg[4 * b + 3],
-                    (short) groups.partOf(b), dist, label, heap);
+            int p = groups.partOf(b);
+            boolean trunk = rig.bone(b).parent() >= 0 && p == 0;
+            double skip = p > 0 && groups.firstBone(p) == b && groups.parentPart(p) == 0
+                    ? pastTheLine(g, edge, seg[4 * b], seg[4 * b + 1], seg[4 * b + 2], seg[4 * b + 3],
+                    Math.min(Math.min(reach.halfWidth(p), JOINT_SLACK * diagonal(rig)),
+                            0.5 * Math.hypot(seg[4 * b + 2] - seg[4 * b], seg[4 * b + 3] - seg[4 * b + 1]))) : 0;
+            seed(g, edge, edgeCost, trunk, p == 0 ? torso : null, skip, seg[4 * b], seg[4 * b + 1], seg[4 * b + 2], seg[4 * b + 3],
+                    (short) p, dist, label, heap);
+        }
+        for (int i = 0; i < cells; i++) {
+            torsoSeed[i] = label[i] == 0; // the body part's seeds (its core and bones)
         }
         int s = g.stride;
         int[] step = {1, -1, s, -s, s + 1, s - 1, -s + 1, -s - 1};
@@ -176,7 +197,7 @@ public final class PartMapper {
             }
             for (int k = 0; k < 8; k++) {
                 int v = u + step[k];
-                if (!opaque[v]) {
+                if (!opaque[v] || !reach.allows(label[u], v)) {
                     continue;
                 }
                 if (k >= 4 && !opaque[u + step[k & 1]] && !opaque[u + step[2 + ((k >> 1) & 1)]]) {
@@ -193,21 +214,51 @@ public final class PartMapper {
         return label;
     }
 
+    /** How far (a fraction of the rig's diagonal) a limb's joint may sit on the body's side of the line drawn across the limb's start. */
+    static final double JOINT_SLACK = 0.02;
+
+    private static double diagonal(SkeletonData rig) {
+        double[] box = rig.bounds();
+        return Math.hypot(box[2] - box[0], box[3] - box[1]);
+    }
+
+    /**
+     * Where a limb's first bone starts on the body's side of a line drawn across it (a hip joint
+     * placed on the coat above its hem): the distance along segment a-b, in pixels, to the end of the
+     * first run of cells on a line ({@link #INK_EDGE}) that starts within {@code limit}; 0 if none does.
+     */
+    private static double pastTheLine(PartGrid g, float[] edge, double ax, double ay, double bx, double by, double limit) {
+        double length = Math.hypot(bx - ax, by - ay), step = 0.5 * g.factor;
+        boolean inLine = false;
+        for (double s = 0; s < length; s += step) {
+            int cx = (int) Math.floor((ax + s / length * (bx - ax)) / g.factor), cy = (int) Math.floor((ay + s / length * (by - ay)) / g.factor);
+            boolean line = cx >= 0 && cy >= 0 && cx < g.width && cy < g.height && edge[g.index(cx, cy)] >= INK_EDGE;
+            if (line && !inLine && s > limit) {
+                return 0;
+            }
+            if (!line && inLine) {
+                return s;
+            }
+            inLine = line;
+        }
+        return 0;
+    }
+
     /** True for a cell next to a transparent one: a line there is the part's own outline against the background. */
-    private static boolean onSilhouette(Grid g, int i) {
+    private static boolean onSilhouette(PartGrid g, int i) {
         int s = g.stride;
         return !g.opaque[i + 1] || !g.opaque[i - 1] || !g.opaque[i + s] || !g.opaque[i - s];
     }
 
-    /** True when parts a and b meet at a joint and cell i lies within twice its band: there the parts blend, not cut. */
-    private static boolean nearTheirJoint(Grid g, int i, int a, int b, PartGroups groups, double[] radius) {
+    /** True when parts a and b meet at a joint and cell i lies within its band: there the parts blend, not cut. */
+    private static boolean nearTheirJoint(PartGrid g, int i, int a, int b, PartGroups groups, double[] radius) {
         int child = groups.parentPart(a) == b ? a : groups.parentPart(b) == a ? b : -1;
         if (child < 0) {
             return false;
         }
         double[] j = groups.joint(child);
         double x = (i % g.stride - 1 + 0.5) * g.factor, y = (i / g.stride - 1 + 0.5) * g.factor;
-        double dx = x - j[0], dy = y - j[1], r = 2 * radius[child];
+        double dx = x - j[0], dy = y - j[1], r = radius[child];
         return dx * dx + dy * dy < r * r;
     }
 
@@ -231,10 +282,11 @@ public final class PartMapper {
      * carry the edge cost met along the segment from its start: the end of a shoulder bone that
      * reaches into the drawn sleeve does not claim the sleeve for the torso. Limb bones seed at no
      * cost along their whole length, so the cut between two parts of a limb stays at their joint
-     * (where the bend is), not at a change of colour such as a cuff. A bone that meets no opaque cell
-     * seeds the one nearest to it.
+     * (where the bend is), not at a change of colour such as a cuff. The first {@code skip} pixels of
+     * the segment are not seeded, nor, for a bone of the body part ({@code torso} not null), what lies
+     * near a limb. A bone that meets no opaque cell seeds the one nearest to it.
      */
-    private static void seed(Grid g, float[] edge, float edgeCost, boolean fromStart, double ax, double ay,
+    private static void seed(PartGrid g, float[] edge, float edgeCost, boolean fromStart, TorsoCore torso, double skip, double ax, double ay,
                              double bx, double by, short part, float[] dist, short[] label, FloatIntHeap heap) {
         int f = g.factor;
         double length = Math.hypot(bx - ax, by - ay);
@@ -245,6 +297,9 @@ public final class PartMapper {
         int last = -1;
         for (int k = 0; k <= steps; k++) {
             double t = (double) k / steps;
+            if (t * length < skip || (torso != null && !torso.awayFromLimbs(ax + t * (bx - ax), ay + t * (by - ay)))) {
+                continue;
+            }
             int cx = (int) Math.floor((ax + t * (bx - ax)) / f), cy = (int) Math.floor((ay + t * (by - ay)) / f);
             if (cx < 0 || cy < 0 || cx >= g.width || cy >= g.height) {
                 continue;
@@ -289,7 +344,7 @@ public final class PartMapper {
     }
 
     /** Gives every unlabelled cell the label of a nearest labelled one (breadth first over the whole grid). */
-    private static void fillUnreached(Grid g, short[] label) {
+    private static void fillUnreached(PartGrid g, short[] label) {
         int s = g.stride;
         int[] queue = new int[label.length];
         int head = 0, tail = 0;
@@ -316,133 +371,6 @@ public final class PartMapper {
                 }
                 label[v] = label[u];
                 queue[tail++] = v;
-            }
-        }
-    }
-
-    /** The picture as cells: opaque flags and mean colours, padded by one transparent cell. */
-    private static final class Grid {
-        final int factor, width, height, stride, threshold;
-        final boolean[] opaque;
-        final int[] colour;
-
-        Grid(int[] argb, int pw, int ph) {
-            long pixels = (long) pw * ph;
-            factor = (int) Math.max(1, Math.ceil(Math.sqrt((double) pixels / MAX_CELLS)));
-            width = (pw + factor - 1) / factor;
-            height = (ph + factor - 1) / factor;
-            stride = width + 2;
-            opaque = new boolean[stride * (height + 2)];
-            colour = new int[opaque.length];
-            int max = 0;
-            for (int c : argb) {
-                max = Math.max(max, c >>> 24);
-            }
-            threshold = Math.max(1, (max + 1) / 2);
-            int f = factor;
-            for (int cy = 0; cy < height; cy++) {
-                int y0 = cy * f, y1 = Math.min(ph, y0 + f);
-                for (int cx = 0; cx < width; cx++) {
-                    int x0 = cx * f, x1 = Math.min(pw, x0 + f);
-                    long a = 0, r = 0, gg = 0, b = 0;
-                    for (int y = y0; y < y1; y++) {
-                        for (int x = x0; x < x1; x++) {
-                            int c = argb[y * pw + x];
-                            int al = c >>> 24;
-                            a += al;
-                            r += (long) al * ((c >> 16) & 0xFF);
-                            gg += (long) al * ((c >> 8) & 0xFF);
-                            b += (long) al * (c & 0xFF);
-                        }
-                    }
-                    int i = index(cx, cy);
-                    int n = (y1 - y0) * (x1 - x0);
-                    opaque[i] = a >= (long) threshold * n;
-                    if (a > 0) {
-                        colour[i] = (int) (r / a) << 16 | (int) (gg / a) << 8 | (int) (b / a);
-                    }
-                }
-            }
-        }
-
-        int index(int cx, int cy) {
-            return (cy + 1) * stride + cx + 1;
-        }
-
-        /**
-         * Per cell the largest colour step (0..1 less the free threshold) between it and the cells up
-         * to two steps away, a transparent one counting as a full step: high across a drawn line,
-         * along it and along the silhouette, so a part neither crosses an outline nor travels along
-         * one (or along the rim of the picture) cheaply.
-         */
-        float[] edges() {
-            // the largest channel difference to any cell of the 5 x 5 window is, per channel, the larger
-            // of (window max - own) and (own - window min): window maxima (separable, 2 cells each way)
-            // of each channel, of 255 minus it (for the minimum) and of a transparent-or-outside flag
-            int r = 2, ew = width + 2 * r, eh = height + 2 * r, n = ew * eh;
-            int[][] m = new int[7][n]; // 0..2: channel, 3..5: 255 - channel, 6: transparent or outside
-            for (int y = 0; y < eh; y++) {
-                for (int x = 0; x < ew; x++) {
-                    int cx = x - r, cy = y - r, e = y * ew + x;
-                    boolean in = cx >= 0 && cy >= 0 && cx < width && cy < height && opaque[index(cx, cy)];
-                    int c = in ? colour[index(cx, cy)] : 0;
-                    for (int ch = 0; ch < 3; ch++) {
-                        int v = (c >> (16 - 8 * ch)) & 0xFF;
-                        m[ch][e] = in ? v : 0;
-                        m[3 + ch][e] = in ? 255 - v : 0;
-                    }
-                    m[6][e] = in ? 0 : 1;
-                }
-            }
-            int[] tmp = new int[n];
-            for (int[] a : m) {
-                windowMax(a, tmp, ew, eh, r);
-            }
-            float[] e = new float[opaque.length];
-            for (int cy = 0; cy < height; cy++) {
-                for (int cx = 0; cx < width; cx++) {
-                    int i = index(cx, cy);
-                    if (!opaque[i]) {
-                        continue;
-                    }
-                    int w = (cy + r) * ew + cx + r;
-                    if (m[6][w] > 0) {
-                        e[i] = 1;
-                        continue;
-                    }
-                    int c = colour[i], d = 0;
-                    for (int ch = 0; ch < 3; ch++) {
-                        int v = (c >> (16 - 8 * ch)) & 0xFF;
-                        d = Math.max(d, Math.max(m[ch][w] - v, v - (255 - m[3 + ch][w])));
-                    }
-                    float f = d / 255f;
-                    e[i] = f <= EDGE_THRESHOLD ? 0 : (f - EDGE_THRESHOLD) / (1 - EDGE_THRESHOLD);
-                }
-            }
-            return e;
-        }
-
-        /** Replaces {@code a} (ew x eh, row by row) by its maximum over the (2r + 1)-square window clipped to the array. */
-        private static void windowMax(int[] a, int[] tmp, int ew, int eh, int r) {
-            for (int y = 0; y < eh; y++) { // along the rows into tmp
-                int o = y * ew;
-                for (int x = 0; x < ew; x++) {
-                    int v = 0;
-                    for (int j = Math.max(0, x - r), to = Math.min(ew - 1, x + r); j <= to; j++) {
-                        v = Math.max(v, a[o + j]);
-                    }
-                    tmp[o + x] = v;
-                }
-            }
-            for (int y = 0; y < eh; y++) { // down the columns back into a, a row at a time
-                int o = y * ew, from = Math.max(0, y - r), to = Math.min(eh - 1, y + r);
-                System.arraycopy(tmp, from * ew, a, o, ew);
-                for (int yy = from + 1; yy <= to; yy++) {
-                    int q = yy * ew;
-                    for (int x = 0; x < ew; x++) {
-                        a[o + x] = Math.max(a[o + x], tmp[q + x]);
-                    }
-                }
             }
         }
     }

@@ -15,10 +15,11 @@ import org.posegen.skinning.SkinningMethod;
 
 /**
  * The arm raise on real public-domain drawings (src/test/resources/parts, see its README) whose
- * arms touch the body, with rigs placed by hand. Their true arm is not known, so the arm is the part
- * map's upper arm and forearm with hand of that side; stray pixels are, as in {@link ArmRaise},
- * pixels opaque after the move outside the rest silhouette (grown by 1 px) and outside that arm
- * turned about the shoulder to its posed place (grown by 2 px), as a share of the arm's area.
+ * arms touch the body, with rigs placed by hand, against their true part maps ({@link RealDrawingTruth}):
+ * each automatic part's overlap with the true one (intersection over union), and stray pixels as in
+ * {@link ArmRaise}: pixels opaque after the move outside the rest silhouette (grown by 1 px) and
+ * outside the true arm (upper arm and forearm with hand of that side) turned about the shoulder to
+ * its posed place (grown by 2 px), as a share of the true arm's area.
  */
 final class RealDrawings {
     /**
@@ -47,10 +48,27 @@ final class RealDrawings {
     /** Transparent pixels added round each drawing (three times as many on the right, where the arm is raised). */
     static final int MARGIN = 40;
 
-    record Result(double stray, BufferedImage rest, BufferedImage posed) {
+    /**
+     * Stray share, each part's intersection over union with the truth (by part number), that of each
+     * whole arm (upper arm and forearm with hand together, by side "l" and "r"), the renders.
+     */
+    record Result(double stray, double[] iou, Map<String, Double> arms, BufferedImage rest, BufferedImage posed) {
+        double armIou(String side) {
+            return arms.get(side);
+        }
     }
 
     private RealDrawings() {
+    }
+
+    /** The hand-placed joints of the drawing {@code file}, in its own pixels. */
+    static double[] joints(String file) {
+        for (Case k : CASES) {
+            if (k.file().equals(file)) {
+                return k.joints().clone();
+            }
+        }
+        throw new IllegalArgumentException("no real drawing " + file);
     }
 
     static RiggedCharacter character(Case k) {
@@ -86,10 +104,11 @@ final class RealDrawings {
         int w = rest.getWidth(), h = rest.getHeight();
         PartGroups g = map.groups();
         int pu = g.partOf(upper), pf = g.partOf(rig.bone(upper).parent() < 0 ? upper : childOf(rig, upper));
+        short[] truth = RealDrawingTruth.labels(k, c.picture(), g);
         boolean[] arm = new boolean[w * h], sil = new boolean[w * h];
         int area = 0;
         for (int i = 0; i < w * h; i++) {
-            int l = map.labels()[i];
+            int l = truth[i];
             arm[i] = l == pu || l == pf;
             area += arm[i] ? 1 : 0;
             sil[i] = (c.picture().getRGB(i % w, i / w) >>> 24) >= 128;
@@ -104,7 +123,39 @@ final class RealDrawings {
                 stray++;
             }
         }
-        return new Result((double) stray / area, rest, posed);
+        Map<String, Double> arms = new java.util.HashMap<>();
+        for (String side : new String[]{"l", "r"}) {
+            int u = g.partOf(rig.indexOf("upper_arm_" + side)), f = g.partOf(rig.indexOf("lower_arm_" + side));
+            short[] a = new short[w * h], t = new short[w * h];
+            for (int i = 0; i < w * h; i++) {
+                a[i] = (short) (map.labels()[i] == u || map.labels()[i] == f ? 1 : 0);
+                t[i] = (short) (truth[i] == u || truth[i] == f ? 1 : 0);
+            }
+            arms.put(side, iou(a, t, 2)[1]);
+        }
+        return new Result((double) stray / area, iou(map.labels(), truth, g.partCount()), arms, rest, posed);
+    }
+
+    /** Per part the pixels both maps give it over the pixels either gives it. */
+    static double[] iou(short[] labels, short[] truth, int parts) {
+        long[] both = new long[parts], either = new long[parts];
+        for (int i = 0; i < labels.length; i++) {
+            int a = labels[i], t = truth[i];
+            if (a >= 0) {
+                either[a]++;
+            }
+            if (t >= 0 && t != a) {
+                either[t]++;
+            }
+            if (a >= 0 && a == t) {
+                both[a]++;
+            }
+        }
+        double[] out = new double[parts];
+        for (int p = 0; p < parts; p++) {
+            out[p] = either[p] == 0 ? 1 : (double) both[p] / either[p];
+        }
+        return out;
     }
 
     private static int childOf(SkeletonData rig, int bone) {

@@ -10,6 +10,7 @@ import java.util.Locale;
 import javax.imageio.ImageIO;
 
 import org.posegen.render.OffscreenRenderer;
+import org.posegen.scene.RiggedCharacter;
 
 /**
  * Prints the README's rows for the real drawings and writes, per drawing, the picture, the arm
@@ -19,26 +20,54 @@ public final class RealDrawingsTable {
     private RealDrawingsTable() {
     }
 
+    /** The drawing faded, and in the automatic part's colour each pixel where it differs from the truth. */
+    static BufferedImage disagreement(RiggedCharacter c, PartMap map, short[] truth) {
+        int w = map.width(), h = map.height();
+        BufferedImage out = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
+        for (int y = 0; y < h; y++) {
+            for (int x = 0; x < w; x++) {
+                int i = y * w + x, l = map.labels()[i], p = c.picture().getRGB(x, y);
+                int a = p >>> 24, grey = 255 - a * (255 - ((p >> 8) & 0xFF)) / 255 / 3;
+                out.setRGB(x, y, l >= 0 && l != truth[i] ? PartMapImage.colour(l) : grey * 0x010101);
+            }
+        }
+        return out;
+    }
+
     public static void main(String[] args) throws Exception {
         Path dir = Path.of(args.length > 0 ? args[0] : "target/real-drawings");
         Files.createDirectories(dir);
         try (OffscreenRenderer r = new OffscreenRenderer()) {
             for (RealDrawings.Case k : RealDrawings.CASES) {
                 RealDrawings.Result none = RealDrawings.measure(r, k, false), auto = RealDrawings.measure(r, k, true);
-                System.out.printf(Locale.ROOT, "| %s, %s to %.0f° | %.1f %% | %.1f %% |%n", k.what(), k.upperArm(), k.angle(),
-                        100 * none.stray(), 100 * auto.stray());
-                BufferedImage[] row = {none.rest(), none.posed(), auto.posed()};
-                int w = row[0].getWidth(), h = row[0].getHeight();
-                BufferedImage out = new BufferedImage(3 * w, h, BufferedImage.TYPE_INT_RGB);
-                Graphics2D g = out.createGraphics();
-                g.setColor(Color.WHITE);
-                g.fillRect(0, 0, 3 * w, h);
-                for (int i = 0; i < 3; i++) {
-                    g.drawImage(row[i], i * w, 0, null);
+                PartGroups g = PartGroups.of(RealDrawings.character(k).rig());
+                StringBuilder row = new StringBuilder(String.format(Locale.ROOT, "| %s | %.1f %% | %.1f %% |", k.what(),
+                        100 * none.stray(), 100 * auto.stray()));
+                StringBuilder head = new StringBuilder("| drawing | stray, no parts | stray, parts |");
+                for (int p = 0; p < g.partCount(); p++) {
+                    head.append(' ').append(g.name(p)).append(" |");
+                    row.append(String.format(Locale.ROOT, " %.2f |", auto.iou()[p]));
                 }
-                g.dispose();
+                head.append(" arm_l | arm_r |");
+                row.append(String.format(Locale.ROOT, " %.2f | %.2f |", auto.armIou("l"), auto.armIou("r")));
+                System.out.println(head);
+                System.out.println(row);
+                BufferedImage[] pics = {none.rest(), none.posed(), auto.posed()};
+                int w = pics[0].getWidth(), h = pics[0].getHeight();
+                BufferedImage out = new BufferedImage(3 * w, h, BufferedImage.TYPE_INT_RGB);
+                Graphics2D gr = out.createGraphics();
+                gr.setColor(Color.WHITE);
+                gr.fillRect(0, 0, 3 * w, h);
+                for (int i = 0; i < 3; i++) {
+                    gr.drawImage(pics[i], i * w, 0, null);
+                }
+                gr.dispose();
                 ImageIO.write(out, "png", dir.resolve(k.file()).toFile());
-                ImageIO.write(PartMapImage.of(Parts.map(RealDrawings.character(k))), "png", dir.resolve("map-" + k.file()).toFile());
+                RiggedCharacter c = RealDrawings.character(k);
+                PartMap map = Parts.map(c);
+                ImageIO.write(PartMapImage.of(map), "png", dir.resolve("map-" + k.file()).toFile());
+                ImageIO.write(disagreement(c, map, RealDrawingTruth.labels(k, c.picture(), map.groups())), "png",
+                        dir.resolve("wrong-" + k.file()).toFile());
             }
         }
     }
