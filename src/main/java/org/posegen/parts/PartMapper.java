@@ -215,7 +215,7 @@ public final class PartMapper {
     }
 
     /** How far (a fraction of the rig's diagonal) a limb's joint may sit on the body's side of the line drawn across the limb's start. */
-    static final double JOINT_SLACK = 0.02;
+    static final double JOINT_SLACK = 0.01;
 
     private static double diagonal(SkeletonData rig) {
         double[] box = rig.bounds();
