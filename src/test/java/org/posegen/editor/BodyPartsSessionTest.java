@@ -138,7 +138,7 @@ class BodyPartsSessionTest extends PoseDocumentTestBase {
         assertTrue(model.parts().cutting(), "the new map is cut in the background");
         assertSame(first, model.parts().shown(), "meanwhile the view keeps the last parts");
         thread.awaitTask(); // the first cut's result is waiting for the editor's thread
-        assertTrue(model.parts().cut(neckCut(14), 12), "a second edit before it is installed");
+        assertTrue(model.parts().cut(neckCut(8), 12), "a second edit before it is installed"); // 8 px: within the stroke radius of the head the first cut left
         short[] latest = model.document().partLabels(model.document().partKey()).clone();
         thread.drain();
         assertSame(first, model.parts().shown(), "the result for the first edit is not installed");
