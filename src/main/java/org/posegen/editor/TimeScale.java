@@ -11,7 +11,7 @@ public final class TimeScale {
     /** The narrowest view, seconds (a few frames at any rate). */
     public static final double MIN_SPAN = 0.25;
     /** Screen pixels wanted at least between two labelled ticks. */
-    public static final int LABEL_GAP = 48;
+    public static final int LABEL_GAP = 80;
     private static final double[] STEPS = {0.05, 0.1, 0.25, 0.5, 1, 2, 5, 10, 15, 30, 60, 120, 300, 600, 1800, 3600};
 
     private final int margin;
