@@ -10,10 +10,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 
-import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.io.TempDir;
 import org.posegen.editor.document.Mode;
 import org.posegen.io.PictureIO;
 import org.posegen.io.RigIO;
@@ -26,23 +23,9 @@ import org.posegen.skeleton.fit.FitException;
 import org.posegen.skeleton.fit.FitResult;
 
 /** The automatic fit in a session: on import, on start-up, as Auto-fit (one undo step), and the joints to check. */
-class AutoFitSessionTest {
+class AutoFitSessionTest extends PoseDocumentTestBase {
     static final Path KID = Path.of("src/test/resources/fit/kid.png");
 
-    @TempDir
-    Path dir;
-    private final ModelThread thread = new ModelThread();
-    private EditorSession model;
-
-    @BeforeEach
-    void open() throws Exception {
-        model = TestDocuments.model(thread, dir, Mode.POSE);
-    }
-
-    @AfterEach
-    void close() {
-        model.close();
-    }
 
     @Test
     void importingAForeignPictureFitsTheBipedAndMarksTheJointsToCheck() throws Exception {

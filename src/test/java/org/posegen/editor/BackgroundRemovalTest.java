@@ -8,32 +8,14 @@ import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
-import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.io.TempDir;
-import org.posegen.editor.document.Mode;
 import org.posegen.io.PictureIO;
 import org.posegen.picture.FlatBackground;
 import org.posegen.skeleton.fit.Biped;
 import org.posegen.skeleton.fit.BipedFit;
 
 /** A JPEG (no transparency) imported: the notice, then its flat background removed as one edit, with the biped fitted. */
-class BackgroundRemovalTest {
-    @TempDir
-    Path dir;
-    private final ModelThread thread = new ModelThread();
-    private EditorSession model;
-
-    @BeforeEach
-    void open() throws Exception {
-        model = TestDocuments.model(thread, dir, Mode.POSE);
-    }
-
-    @AfterEach
-    void close() {
-        model.close();
-    }
+class BackgroundRemovalTest extends PoseDocumentTestBase {
 
     @Test
     void aJpegGetsANoticeAndItsBackgroundRemovedAsOneEditWithTheBipedFitted() throws Exception {

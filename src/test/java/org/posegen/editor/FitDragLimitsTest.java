@@ -3,12 +3,8 @@ package org.posegen.editor;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.nio.file.Path;
 
-import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.io.TempDir;
 import org.posegen.editor.document.Mode;
 import org.posegen.skeleton.BoneData;
 import org.posegen.skeleton.Joints;
@@ -16,20 +12,10 @@ import org.posegen.skeleton.SkeletonData;
 import org.posegen.skeleton.SkeletonEdits;
 
 /** Joints and bones dragged while fitting stay within the picture plus a margin (issue 11 item 15). */
-class FitDragLimitsTest {
-    @TempDir
-    Path dir;
-    private final ModelThread thread = new ModelThread();
-    private EditorSession model;
-
-    @BeforeEach
-    void open() throws Exception {
-        model = TestDocuments.model(thread, dir, Mode.FIT);
-    }
-
-    @AfterEach
-    void close() {
-        model.close();
+class FitDragLimitsTest extends PoseDocumentTestBase {
+    @Override
+    Mode startMode() {
+        return Mode.FIT;
     }
 
     @Test

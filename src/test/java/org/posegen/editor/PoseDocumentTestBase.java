@@ -7,7 +7,10 @@ import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.io.TempDir;
 
-/** Fixture of the tests that work on the test biped's document, opened in pose mode and closed after each test. */
+/**
+ * Fixture of the tests that work on the test biped's document, opened in pose mode (or the mode a test
+ * class names in {@link #startMode()}) and closed after each test.
+ */
 abstract class PoseDocumentTestBase {
     @TempDir
     Path dir;
@@ -16,7 +19,12 @@ abstract class PoseDocumentTestBase {
 
     @BeforeEach
     void open() throws Exception {
-        model = TestDocuments.model(thread, dir, Mode.POSE);
+        model = TestDocuments.model(thread, dir, startMode());
+    }
+
+    /** The mode the document opens in. */
+    Mode startMode() {
+        return Mode.POSE;
     }
 
     @AfterEach

@@ -13,7 +13,6 @@ import java.nio.file.Path;
 
 import javax.imageio.ImageIO;
 
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.MethodOrderer;
 import org.junit.jupiter.api.Order;
 import org.junit.jupiter.api.Test;
@@ -32,16 +31,9 @@ import org.posegen.skeleton.fit.FitResult;
  * that it has no transparent background and its background removed.
  */
 @TestMethodOrder(MethodOrderer.OrderAnnotation.class)
-class AutoFitGuiTest extends DefaultWindowGuiTest {
+class AutoFitGuiTest extends ScriptedWindowGuiTest {
     @TempDir
     static Path dir;
-
-    @BeforeEach
-    void scripted() {
-        GuiDriver.on(() -> gui.window.setPrompts(gui.prompts));
-        gui.prompts.failures.clear();
-        gui.prompts.messages.clear();
-    }
 
     @Test
     @Order(1)

@@ -19,7 +19,6 @@ import java.util.zip.CRC32;
 
 import javax.imageio.ImageIO;
 
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.posegen.editor.ExportOptions;
@@ -34,16 +33,9 @@ import org.posegen.testutil.Unwritable;
  * gives one dialog naming the file and the problem, and the open document is exactly as it was
  * (picture, rig, pose, history, project). The files are made by the test.
  */
-class BadFilesGuiTest extends DefaultWindowGuiTest {
+class BadFilesGuiTest extends ScriptedWindowGuiTest {
     @TempDir
     static Path dir;
-
-    @BeforeEach
-    void scripted() {
-        GuiDriver.on(() -> gui.window.setPrompts(gui.prompts));
-        gui.prompts.failures.clear();
-        gui.prompts.answers.clear();
-    }
 
     /** What must not change. */
     private record State(BufferedImage picture, Path picturePath, SkeletonData rig, double[] pose, String undo, boolean dirty,

@@ -16,7 +16,6 @@ import javax.swing.JDialog;
 import javax.swing.SwingUtilities;
 
 import org.junit.jupiter.api.BeforeAll;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.MethodOrderer;
 import org.junit.jupiter.api.Order;
 import org.junit.jupiter.api.Test;
@@ -32,7 +31,7 @@ import org.posegen.io.InputException;
  * export progress dialog with its cancel button. Screenshots of each (see {@link GuiDriver}).
  */
 @TestMethodOrder(MethodOrderer.OrderAnnotation.class)
-class EditorDialogsGuiTest extends DefaultWindowGuiTest {
+class EditorDialogsGuiTest extends ScriptedWindowGuiTest {
     @TempDir
     static Path dir;
     private SwingPrompts real;
@@ -40,12 +39,6 @@ class EditorDialogsGuiTest extends DefaultWindowGuiTest {
     @BeforeAll
     void start() {
         real = gui == null ? null : GuiDriver.get(() -> new SwingPrompts(gui.window, dir));
-    }
-
-    @BeforeEach
-    void scripted() {
-        GuiDriver.on(() -> gui.window.setPrompts(gui.prompts));
-        gui.prompts.failures.clear();
     }
 
     private int bone(String n) {

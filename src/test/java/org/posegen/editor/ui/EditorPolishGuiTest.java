@@ -10,7 +10,6 @@ import java.nio.file.Path;
 
 import javax.imageio.ImageIO;
 
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.MethodOrderer;
 import org.junit.jupiter.api.Order;
 import org.junit.jupiter.api.Test;
@@ -30,17 +29,10 @@ import org.posegen.testutil.TestRigs;
  * there.
  */
 @TestMethodOrder(MethodOrderer.OrderAnnotation.class)
-class EditorPolishGuiTest extends DefaultWindowGuiTest {
+class EditorPolishGuiTest extends ScriptedWindowGuiTest {
     @TempDir
     static Path dir;
     private final Path home = Path.of(System.getProperty("user.home")).toAbsolutePath();
-
-    @BeforeEach
-    void scripted() {
-        GuiDriver.on(() -> gui.window.setPrompts(gui.prompts));
-        gui.prompts.failures.clear();
-        gui.prompts.offered.clear();
-    }
 
     private Path lastOffered() {
         return gui.prompts.offered.get(gui.prompts.offered.size() - 1);

@@ -22,7 +22,6 @@ import de.javagl.jgltf.model.GltfModel;
 import de.javagl.jgltf.model.MeshPrimitiveModel;
 import de.javagl.jgltf.model.NodeModel;
 import de.javagl.jgltf.model.io.GltfModelReader;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.MethodOrderer;
 import org.junit.jupiter.api.Order;
 import org.junit.jupiter.api.Test;
@@ -39,15 +38,9 @@ import org.posegen.skeleton.SkeletonData;
  * before replacing the set.
  */
 @TestMethodOrder(MethodOrderer.OrderAnnotation.class)
-class EngineExportGuiTest extends DefaultWindowGuiTest {
+class EngineExportGuiTest extends ScriptedWindowGuiTest {
     @TempDir
     static Path dir;
-
-    @BeforeEach
-    void scripted() {
-        GuiDriver.on(() -> gui.window.setPrompts(gui.prompts));
-        gui.prompts.failures.clear();
-    }
 
     private JDialog waitForDialog(String title) {
         return gui.waitForDialog(title);

@@ -19,6 +19,15 @@ final class ScriptedPrompts implements Prompts {
     /** The bounds each export dialog preselected. */
     final List<FrameView.Bounds> offeredBounds = new ArrayList<>();
 
+    /** Forgets what earlier tests queued and recorded. */
+    void reset() {
+        answers.clear();
+        failures.clear();
+        messages.clear();
+        offered.clear();
+        offeredBounds.clear();
+    }
+
     ScriptedPrompts answer(Object a) {
         answers.add(a);
         return this;

@@ -15,7 +15,6 @@ import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
 import javax.imageio.stream.ImageInputStream;
 
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.MethodOrderer;
 import org.junit.jupiter.api.Order;
 import org.junit.jupiter.api.Test;
@@ -34,15 +33,9 @@ import org.posegen.skeleton.Skeleton;
  * back: its frame count), undo takes the last key away. Keys and mouse through java.awt.Robot.
  */
 @TestMethodOrder(MethodOrderer.OrderAnnotation.class)
-class TimelineGuiTest extends DefaultWindowGuiTest {
+class TimelineGuiTest extends ScriptedWindowGuiTest {
     @TempDir
     static Path dir;
-
-    @BeforeEach
-    void scripted() {
-        GuiDriver.on(() -> gui.window.setPrompts(gui.prompts));
-        gui.prompts.failures.clear();
-    }
 
     private Timeline timeline() {
         return GuiDriver.get(() -> gui.model().document().timeline());
