@@ -3,10 +3,6 @@ package org.posegen.editor;
 import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.concurrent.Executor;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
-import java.util.concurrent.ScheduledExecutorService;
-import java.util.concurrent.TimeUnit;
 import java.util.function.Consumer;
 
 import org.posegen.editor.document.WeightKey;
@@ -24,15 +20,14 @@ public final class Binder implements AutoCloseable {
     /** How many weight maps are kept for undo and redo. */
     static final int CACHE_SIZE = 6;
 
-    private final Executor modelThread;
-    private final ScheduledExecutorService worker;
+    private final NewestRequestWorker worker;
     private final Map<WeightKey, Weights> cache = new LinkedHashMap<>(16, 0.75f, true) {
         @Override
         protected boolean removeEldestEntry(Map.Entry<WeightKey, Weights> eldest) {
             return size() > CACHE_SIZE;
         }
     };
-    private Future<?> pending;
+    /** The key of the last request (compared only while it is pending). */
     private WeightKey pendingKey;
     private long lastMillis = -1;
 
@@ -41,12 +36,7 @@ public final class Binder implements AutoCloseable {
      *                    {@code SwingUtilities::invokeLater})
      */
     public Binder(Executor modelThread) {
-        this.modelThread = modelThread;
-        this.worker = Executors.newSingleThreadScheduledExecutor(r -> {
-            Thread t = new Thread(r, "posegen-binder");
-            t.setDaemon(true);
-            return t;
-        });
+        this.worker = new NewestRequestWorker("posegen-binder", modelThread);
     }
 
     /** The weights for a key if they are at hand, else null. */
@@ -56,7 +46,7 @@ public final class Binder implements AutoCloseable {
 
     /** True while a computation is scheduled or running. */
     public boolean isBusy() {
-        return pending != null;
+        return worker.isBusy();
     }
 
     /** Milliseconds the last computation took, or -1. */
@@ -71,44 +61,16 @@ public final class Binder implements AutoCloseable {
      * was replaced or cancelled.
      */
     public void request(WeightKey key, SkeletonData rig, long delayMillis, Consumer<Weights> done, Consumer<RuntimeException> failed) {
-        if (pending != null && key.equals(pendingKey)) {
+        if (worker.isBusy() && key.equals(pendingKey)) {
             return;
         }
-        cancel();
         pendingKey = key;
-        Future<?>[] self = new Future<?>[1];
-        Runnable job = () -> {
-            long t0 = System.nanoTime();
-            Weights w;
-            try {
-                w = compute(key, rig);
-            } catch (RuntimeException e) {
-                modelThread.execute(() -> {
-                    if (pending == self[0]) { // a replaced request's failure is stale: drop it
-                        pending = null;
-                        pendingKey = null;
-                        failed.accept(e);
-                    }
-                });
-                return;
-            }
-            long ms = (System.nanoTime() - t0) / 1_000_000;
-            modelThread.execute(() -> {
-                // Keep a map already cached for the key (computed meanwhile by computeNow): the
-                // model may be using that very object.
-                cache.putIfAbsent(key, w);
-                lastMillis = ms;
-                if (pending == self[0]) {
-                    pending = null;
-                    pendingKey = null;
-                    done.accept(cache.get(key));
-                }
-            });
-        };
-        synchronized (self) {
-            self[0] = worker.schedule(job, Math.max(0, delayMillis), TimeUnit.MILLISECONDS);
-            pending = self[0];
-        }
+        worker.request(delayMillis, () -> compute(key, rig), (w, ms) -> {
+            // Keep a map already cached for the key (computed meanwhile by computeNow): the
+            // model may be using that very object.
+            cache.putIfAbsent(key, w);
+            lastMillis = ms;
+        }, (w, ms) -> done.accept(cache.get(key)), failed);
     }
 
     /** Computes on the calling thread (for start-up, export and tests) and caches the result. */
@@ -130,11 +92,7 @@ public final class Binder implements AutoCloseable {
 
     /** Forgets a pending request; its result, if it still arrives, is only cached. */
     public void cancel() {
-        if (pending != null) {
-            pending.cancel(false);
-            pending = null;
-            pendingKey = null;
-        }
+        worker.cancel();
     }
 
     /** Drops all cached weights (a new document). */
@@ -144,7 +102,6 @@ public final class Binder implements AutoCloseable {
 
     @Override
     public void close() {
-        cancel();
-        worker.shutdownNow();
+        worker.close();
     }
 }

@@ -4,10 +4,6 @@ import java.awt.image.BufferedImage;
 import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.concurrent.Executor;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
-import java.util.concurrent.ScheduledExecutorService;
-import java.util.concurrent.TimeUnit;
 import java.util.function.Consumer;
 
 import org.posegen.editor.document.PartKey;
@@ -59,25 +55,18 @@ final class PartCutter implements AutoCloseable {
     record MapKey(PartKey key, double sigma) {
     }
 
-    private final Executor editorThread;
-    private final ScheduledExecutorService worker;
+    private final NewestRequestWorker worker;
     private final Map<MapKey, PartMap> maps = new LinkedHashMap<>(8, 0.75f, true) {
         @Override
         protected boolean removeEldestEntry(Map.Entry<MapKey, PartMap> eldest) {
             return size() > CACHE_SIZE;
         }
     };
-    private Future<?> pending;
     private long lastMillis = -1;
 
     /** @param editorThread queues results for the editor's thread ({@code SwingUtilities::invokeLater}) */
     PartCutter(Executor editorThread) {
-        this.editorThread = editorThread;
-        this.worker = Executors.newSingleThreadScheduledExecutor(r -> {
-            Thread t = new Thread(r, "posegen-parts");
-            t.setDaemon(true);
-            return t;
-        });
+        this.worker = new NewestRequestWorker("posegen-parts", editorThread);
     }
 
     /** The automatic map for a picture, rig and sigma if it is at hand, else null. */
@@ -98,7 +87,7 @@ final class PartCutter implements AutoCloseable {
 
     /** True while a request is scheduled or running. */
     boolean isBusy() {
-        return pending != null;
+        return worker.isBusy();
     }
 
     /** Milliseconds the last finished job took on the worker, or -1. */
@@ -112,44 +101,17 @@ final class PartCutter implements AutoCloseable {
      * neither is called for a request that was replaced or cancelled.
      */
     void request(Job job, long delayMillis, Consumer<Result> done, Consumer<RuntimeException> failed) {
-        cancel();
         PartMap known = maps.get(job.mapKey());
-        Future<?>[] self = new Future<?>[1];
-        Runnable run = () -> {
-            long t0 = System.nanoTime();
-            Result r;
-            try {
-                r = compute(job, known);
-            } catch (RuntimeException e) {
-                editorThread.execute(() -> {
-                    if (pending == self[0]) { // a replaced request's failure says nothing about the document now
-                        pending = null;
-                        failed.accept(e);
-                    }
-                });
-                return;
-            }
-            long ms = (System.nanoTime() - t0) / 1_000_000;
-            editorThread.execute(() -> {
-                maps.putIfAbsent(job.mapKey(), r.auto());
-                if (pending == self[0]) {
-                    pending = null;
+        worker.request(delayMillis, () -> compute(job, known), (r, ms) -> maps.putIfAbsent(job.mapKey(), r.auto()),
+                (r, ms) -> {
                     lastMillis = ms;
                     done.accept(r);
-                }
-            });
-        };
-        // The results read self[0] on the editor's thread, which queues them until this method is done.
-        self[0] = worker.schedule(run, Math.max(0, delayMillis), TimeUnit.MILLISECONDS);
-        pending = self[0];
+                }, failed);
     }
 
     /** Forgets the pending request; its automatic map, if it still arrives, is only kept. */
     void cancel() {
-        if (pending != null) {
-            pending.cancel(false);
-            pending = null;
-        }
+        worker.cancel();
     }
 
     /** Drops the kept maps (a new document). */
@@ -177,7 +139,6 @@ final class PartCutter implements AutoCloseable {
 
     @Override
     public void close() {
-        cancel();
-        worker.shutdownNow();
+        worker.close();
     }
 }
