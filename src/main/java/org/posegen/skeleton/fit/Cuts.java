@@ -171,7 +171,7 @@ final class Cuts {
     }
 
     /** The outer edge (a cell boundary) of the outermost opaque cell of row {@code y} on {@code side} of {@code xMid}, or NaN. */
-    private static double outermost(WorkMask m, int y, int side, double xMid) {
+    static double outermost(WorkMask m, int y, int side, double xMid) {
         if (side < 0) {
             for (int x = 0; x < xMid && x < m.w; x++) {
                 if (m.in[y * m.w + x]) {

@@ -245,7 +245,9 @@ final class Placement {
             for (int i = 0; i < 2; i++) {
                 if (bad[i]) {
                     plan.alongBody[i] = true;
-                    Cuts.alongBody(m, plan.cells, 2 * i - 1, xMid, shoulderY + 2.5 * rArm, shoulderY + ARM * height, 2 * rArm);
+                    double hand = HandBump.end(m, 2 * i - 1, xMid, shoulderY, height, rArm); // else an arm's usual length
+                    Cuts.alongBody(m, plan.cells, 2 * i - 1, xMid, shoulderY + 2.5 * rArm,
+                            Double.isNaN(hand) ? shoulderY + ARM * height : hand, 2 * rArm);
                 }
             }
             needCut(spine, why);

@@ -35,12 +35,10 @@ class BipedFitTest {
     }
 
     /**
-     * Mean <= 2.5 % and largest <= 8 % of the height on every picture but two whose arms the alpha
-     * does not show: the doctor, whose left forearm and hand lie over her coat (measured: mean 4.30 %,
-     * largest 19.39 %, her hand's tip), and the figure whose arms lie against its sides with only the
-     * hands sticking out a little beside the thighs (mean 2.67 %, largest 8.55 %, a hand's tip: the
-     * arm is placed by proportion, a little short). On every picture, those two included, a joint
-     * more than 8 % off must be one the fit says it is unsure of.
+     * Mean <= 2.5 % and largest <= 8 % of the height on every picture but one whose arm the alpha
+     * does not show: the doctor, whose left forearm and hand lie over her coat (measured: mean 4.34 %,
+     * largest 19.84 %, her hand's tip). On every picture, that one included, a joint more than 8 %
+     * off must be one the fit says it is unsure of.
      */
     @Test
     void everyPictureOfTheTestSetIsWithinTheTargets() {
@@ -68,8 +66,8 @@ class BipedFitTest {
                 + cases.size());
     }
 
-    /** The pictures whose arms lie over or against the body, out of the silhouette's sight (see above). */
-    static final List<String> HIDDEN_ARMS = List.of("doctor", "arms against the sides");
+    /** The pictures whose arms lie over the body, out of the silhouette's sight (see above). */
+    static final List<String> HIDDEN_ARMS = List.of("doctor");
 
     @Test
     void leftAndRightAreNeverSwapped() {
