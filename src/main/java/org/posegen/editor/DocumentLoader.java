@@ -2,6 +2,7 @@ package org.posegen.editor;
 
 import java.awt.image.BufferedImage;
 import java.nio.file.Path;
+import java.util.List;
 
 import org.posegen.animation.Timeline;
 import org.posegen.editor.document.Document;
@@ -20,6 +21,7 @@ import org.posegen.parts.PartMap;
 import org.posegen.skeleton.LocalPose;
 import org.posegen.skeleton.SkeletonData;
 import org.posegen.skeleton.SkeletonEdits;
+import org.posegen.skeleton.fit.UnsureJoint;
 import org.posegen.skinning.BindSettings;
 import org.posegen.skinning.Weights;
 
@@ -67,9 +69,15 @@ public final class DocumentLoader {
     public record Started(DocumentState state, AutoFit.Outcome fit) {
     }
 
-    /** Opens a project file in pose mode, replacing the document and clearing the history. */
+    /**
+     * Opens a project file in pose mode, replacing the document and clearing the history; what
+     * {@link #openProject(Path, Path)} has to say goes to the status bar.
+     */
     public void openProject(Path file) {
-        openProject(file, null);
+        String notice = openProject(file, null);
+        if (notice != null) {
+            session.notice(notice);
+        }
     }
 
     /**
@@ -99,24 +107,27 @@ public final class DocumentLoader {
             if (picture != null) {
                 session.saved(file, false); // the project file still names the old picture
             }
+            session.display().check(o.check(), session.rig(), session.joints());
         });
-        return o.notice();
+        String check = o.check().notice(session.rig());
+        return o.notice() == null ? check : check == null ? o.notice() : o.notice() + ". " + check;
     }
 
     /** Saves the document as a project file and remembers it as the session's project. */
     public void saveProject(Path file) {
         Document doc = session.document();
-        save(doc, file, session.binding().paintedWeights(), doc.partsOn() ? session.parts().mapNow() : null);
+        save(doc, file, session.binding().paintedWeights(), doc.partsOn() ? session.parts().mapNow() : null,
+                session.display().fitCheck().remaining(doc.rig()));
         session.saved(file, true);
     }
 
     /**
      * A project read from its file: the document, the painted weights it holds (or null), its clip,
-     * whether its body parts are on, its part map's labels (or null for the automatic map), and a
-     * notice of what could not be kept (or null).
+     * whether its body parts are on, its part map's labels (or null for the automatic map), the
+     * joints still to check of an automatic fit, and a notice of what could not be kept (or null).
      */
     public record Opened(DocumentState state, Weights painted, Timeline clip, boolean parts, short[] partLabels,
-                         String notice) {
+                         FitCheck check, String notice) {
     }
 
     /**
@@ -217,7 +228,8 @@ public final class DocumentLoader {
                         + pic.getFileName() + "; the parts are found afresh";
             }
         }
-        return new Opened(new DocumentState(img, pic, m, p.rig(), p.settings(), pose), w, clip, p.parts(), labels, notice);
+        return new Opened(new DocumentState(img, pic, m, p.rig(), p.settings(), pose), w, clip, p.parts(), labels,
+                FitCheck.of(p.unsure()), notice);
     }
 
     /**
@@ -233,10 +245,11 @@ public final class DocumentLoader {
      *
      * @param painted the painted weights in use, or null
      * @param parts   the part map in use when the body parts are on, else null (saved as off)
+     * @param unsure  the joints of an automatic fit still to check
      * @throws IllegalStateException if the picture did not come from a file
      * @throws InputException if the file cannot be written
      */
-    public static void save(Document doc, Path file, Weights painted, PartMap parts) {
+    public static void save(Document doc, Path file, Weights painted, PartMap parts, List<UnsureJoint> unsure) {
         if (doc.picturePath() == null) {
             throw new IllegalStateException("the picture was not loaded from a file, so a project cannot refer to it");
         }
@@ -244,7 +257,7 @@ public final class DocumentLoader {
         SkeletonData rig = doc.rig();
         ProjectIO.write(file, new ProjectIO.Project(doc.picturePath(), rig, doc.settings(), doc.pose().toPose(name, rig),
                 painted == null ? null : WeightsIO.toJson(painted, rig, doc.mesh()), doc.timeline(), parts != null,
-                parts == null ? null : PartMapIO.toJson(parts.width(), parts.height(), parts.groups().names(), parts.labels())));
+                parts == null ? null : PartMapIO.toJson(parts.width(), parts.height(), parts.groups().names(), parts.labels()), unsure));
     }
 
     /** The picture's opaque box, or the whole picture when it has none. */

@@ -7,6 +7,7 @@ import org.posegen.skeleton.Joints;
 import org.posegen.skeleton.SkeletonData;
 import org.posegen.skeleton.fit.Biped;
 import org.posegen.skeleton.fit.FitResult;
+import org.posegen.skeleton.fit.UnsureJoint;
 
 /**
  * The joints an automatic fit was unsure of (confidence below {@link FitResult#UNSURE}) and where
@@ -20,24 +21,25 @@ public final class FitCheck {
     /** A bone end within this distance (picture pixels) of where the fit put it has not been moved. */
     static final double UNMOVED = 0.01;
 
-    /** One unsure joint: the bone whose end (or, for the pelvis, start) it is, where it was put, what it is called. */
-    private record Mark(String bone, boolean start, double x, double y, String label) {
+    private final List<UnsureJoint> marks;
+
+    private FitCheck(List<UnsureJoint> marks) {
+        this.marks = List.copyOf(marks);
     }
 
-    private final List<Mark> marks;
-
-    private FitCheck(List<Mark> marks) {
-        this.marks = List.copyOf(marks);
+    /** The joints to check that a saved project named ({@link #remaining}). */
+    public static FitCheck of(List<UnsureJoint> marks) {
+        return marks.isEmpty() ? NONE : new FitCheck(marks);
     }
 
     /** The joints of {@code fit} it is unsure of. */
     public static FitCheck of(FitResult fit) {
         double[] j = Biped.joints(fit.rig());
-        List<Mark> marks = new ArrayList<>();
+        List<UnsureJoint> marks = new ArrayList<>();
         for (int i = 0; i < Biped.JOINT_COUNT; i++) {
             if (fit.confidence(i) < FitResult.UNSURE) {
                 String bone = i == 0 ? Biped.BONES.get(0) : Biped.BONES.get(i - 1);
-                marks.add(new Mark(bone, i == 0, j[2 * i], j[2 * i + 1], Biped.JOINT_LABELS.get(i)));
+                marks.add(new UnsureJoint(bone, i == 0, j[2 * i], j[2 * i + 1]));
             }
         }
         return marks.isEmpty() ? NONE : new FitCheck(marks);
@@ -50,9 +52,18 @@ public final class FitCheck {
     /** What the marked joints still where the fit put them in {@code rig} are called ("left knee", ...). */
     public List<String> toCheck(SkeletonData rig) {
         List<String> r = new ArrayList<>();
-        for (Mark m : marks) {
+        for (UnsureJoint m : remaining(rig)) {
+            r.add(m.label());
+        }
+        return r;
+    }
+
+    /** The marked joints still where the fit put them in {@code rig} (what a saved project keeps). */
+    public List<UnsureJoint> remaining(SkeletonData rig) {
+        List<UnsureJoint> r = new ArrayList<>();
+        for (UnsureJoint m : marks) {
             if (unmoved(m, rig)) {
-                r.add(m.label());
+                r.add(m);
             }
         }
         return r;
@@ -65,7 +76,7 @@ public final class FitCheck {
      */
     void mark(SkeletonData rig, Joints joints, boolean[] out) {
         java.util.Arrays.fill(out, false);
-        for (Mark m : marks) {
+        for (UnsureJoint m : marks) {
             int b = rig.indexOf(m.bone());
             if (b >= 0 && unmoved(m, rig)) {
                 out[joints.jointOf(b, !m.start())] = true;
@@ -73,7 +84,7 @@ public final class FitCheck {
         }
     }
 
-    private static boolean unmoved(Mark m, SkeletonData rig) {
+    private static boolean unmoved(UnsureJoint m, SkeletonData rig) {
         int b = rig.indexOf(m.bone());
         if (b < 0) {
             return false;

@@ -9,6 +9,7 @@ import org.posegen.animation.Timeline;
 import org.posegen.mesh.CanvasBuilder;
 import org.posegen.skeleton.Pose;
 import org.posegen.skeleton.SkeletonData;
+import org.posegen.skeleton.fit.UnsureJoint;
 import org.posegen.skinning.BindLimits;
 import org.posegen.skinning.BindSettings;
 import org.posegen.skinning.BlendMode;
@@ -38,17 +39,27 @@ public final class ProjectIO {
     public static final String EXTENSION = "posegen";
     /** The format version this code writes and reads. */
     public static final int VERSION = 1;
-    private static final List<String> FIELDS = List.of("posegen", "picture", "rig", "skinning", "pose", "weights", "clip", "parts");
+    private static final List<String> FIELDS = List.of("posegen", "picture", "rig", "skinning", "pose", "weights", "clip", "parts", "unsure");
     private static final List<String> SKINNING_FIELDS = List.of("method", "sigma", "cell", "trim", "blend");
 
     /**
      * A project's content; {@code picture} is absolute (resolved against the project's folder);
      * {@code weights} is a painted weight map in the {@code WeightsIO} form, or null when the
      * weights follow from the skinning settings; {@code clip} is the timeline, or null for a new empty one; {@code parts}
-     * whether the body parts are on, and {@code partMap} the part map in the {@code PartMapIO} form (null: the automatic one).
+     * whether the body parts are on, and {@code partMap} the part map in the {@code PartMapIO} form (null: the automatic one);
+     * {@code unsure} the joints an automatic fit was unsure of that the user has not moved yet (empty: none).
      */
     public record Project(Path picture, SkeletonData rig, BindSettings settings, Pose pose, JsonNode weights, Timeline clip,
-                          boolean parts, JsonNode partMap) {
+                          boolean parts, JsonNode partMap, List<UnsureJoint> unsure) {
+        public Project {
+            unsure = List.copyOf(unsure);
+        }
+
+        public Project(Path picture, SkeletonData rig, BindSettings settings, Pose pose, JsonNode weights, Timeline clip,
+                       boolean parts, JsonNode partMap) {
+            this(picture, rig, settings, pose, weights, clip, parts, partMap, List.of());
+        }
+
         public Project(Path picture, SkeletonData rig, BindSettings settings, Pose pose, JsonNode weights, Timeline clip) {
             this(picture, rig, settings, pose, weights, clip, false, null);
         }
@@ -125,7 +136,7 @@ public final class ProjectIO {
                 throw new InputException(file, "parts: \"map\" must be a part map object, got " + map.getNodeType());
             }
         }
-        return new Project(picture, rig, settings, pose, weights, clip, partsOn, map);
+        return new Project(picture, rig, settings, pose, weights, clip, partsOn, map, UnsureJoints.parse(file, root.get("unsure"), rig));
     }
 
     /** Writes a project file atomically; the picture path is stored relative to the file's folder. */
@@ -173,6 +184,9 @@ public final class ProjectIO {
             if (p.partMap() != null) {
                 parts.set("map", p.partMap());
             }
+        }
+        if (!p.unsure().isEmpty()) {
+            root.set("unsure", UnsureJoints.toJson(p.unsure()));
         }
         return root;
     }

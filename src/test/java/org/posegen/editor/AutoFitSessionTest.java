@@ -96,6 +96,56 @@ class AutoFitSessionTest extends PoseDocumentTestBase {
     }
 
     @Test
+    void theJointsStillToCheckAreSavedInTheProjectAndMarkedAgainWhenItIsReopened() throws Exception {
+        Path police = Files.copy(Path.of("src/test/resources/fit/police.png"), dir.resolve("police.png"));
+        model.loader().importPicture(police);
+        List<String> unsure = model.display().fitCheck().toCheck(model.rig());
+        assertTrue(unsure.size() >= 2, "the police officer's fit is unsure of several joints: " + unsure);
+        // the user checks one of them: moves the bone end a little
+        SkeletonData rig = model.rig();
+        String checked = unsure.get(0);
+        int j = Biped.JOINT_LABELS.indexOf(checked);
+        int b = rig.indexOf(j == 0 ? "spine" : Biped.BONES.get(j - 1));
+        var d = rig.bone(b);
+        SkeletonData dragged = j == 0 ? SkeletonEdits.withBone(rig, b, d.withPositions(d.startX() + 2, d.startY(), d.endX(), d.endY()))
+                : SkeletonEdits.withBone(rig, b, d.withPositions(d.startX(), d.startY(), d.endX() + 2, d.endY()));
+        model.rigOperations().replaceRig(dragged, "Moved");
+        List<String> left = model.display().fitCheck().toCheck(model.rig());
+        assertEquals(unsure.subList(1, unsure.size()), left);
+        Path file = dir.resolve("police.posegen");
+        model.loader().saveProject(file);
+        assertEquals(left.size(), org.posegen.io.Json.read(file).get("unsure").size(), "only the joints still to check are saved");
+
+        EditorSession other = new EditorSession(thread, TestDocuments.biped(Files.createDirectories(dir.resolve("x"))), Mode.FIT);
+        try {
+            other.loader().openProject(file);
+            assertEquals(left, other.display().fitCheck().toCheck(other.rig()));
+            String notice = other.takeNotice();
+            for (String l : left) {
+                assertTrue(notice.contains(l), notice);
+            }
+            int[] colours = other.display().controlPointColors();
+            for (int i = 0; i < Biped.JOINT_COUNT; i++) {
+                int bone = other.rig().indexOf(i == 0 ? "spine" : Biped.BONES.get(i - 1));
+                int want = left.contains(Biped.JOINT_LABELS.get(i)) ? RenderStyle.WARNING_CONTROL_POINT_COLOR
+                        : RenderStyle.DEFAULT_CONTROL_POINT_COLOR;
+                assertEquals(want, colours[other.joints().jointOf(bone, i != 0)], Biped.JOINT_LABELS.get(i));
+            }
+            // a project saved without an automatic fit has no marks, and opening it clears the old ones
+            Path plain = dir.resolve("plain.posegen");
+            model.loader().openProject(file);
+            model.rigOperations().replaceRig(SkeletonEdits.placeOver(model.rig(), new double[]{0, 0, 10, 10},
+                    new double[]{1, 1, 11, 11}), "Moved all");
+            model.loader().saveProject(plain);
+            assertTrue(org.posegen.io.Json.read(plain).get("unsure") == null, "no joint left to check: no list");
+            other.loader().openProject(plain);
+            assertTrue(other.display().fitCheck().toCheck(other.rig()).isEmpty());
+        } finally {
+            other.close();
+        }
+    }
+
+    @Test
     void autoFitRefusesAPictureWithoutABipedAndARigThatIsNotTheBiped() throws Exception {
         SkeletonData before = model.rig();
         BufferedImage square = new BufferedImage(200, 200, BufferedImage.TYPE_INT_ARGB);

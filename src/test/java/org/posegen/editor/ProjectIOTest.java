@@ -93,6 +93,13 @@ class ProjectIOTest extends PoseDocumentTestBase {
                 {"sigma.posegen", good.replace("\"sigma\" : null", "\"sigma\" : -3"), "\"sigma\" must be between"},
                 {"bone.posegen", good.replace("\"angles\" : {", "\"angles\" : {\"tail\" : 3.0,"), "bone 'tail'"},
                 {"rig.posegen", good.replace("\"parent\" : \"spine\"", "\"parent\" : \"nobody\""), "parent 'nobody'"},
+                {"unsurebone.posegen", good.replace("\"posegen\" : 1", "\"posegen\" : 1, \"unsure\" : [{\"bone\" : \"tail\", \"at\" : \"end\", \"point\" : [1, 2]}]"),
+                        "unsure[0]: \"bone\" must name a bone of the project's rig"},
+                {"unsureat.posegen", good.replace("\"posegen\" : 1", "\"posegen\" : 1, \"unsure\" : [{\"bone\" : \"head\", \"at\" : \"middle\", \"point\" : [1, 2]}]"),
+                        "\"at\" must be end or start"},
+                {"unsurepoint.posegen", good.replace("\"posegen\" : 1", "\"posegen\" : 1, \"unsure\" : [{\"bone\" : \"head\", \"at\" : \"end\", \"point\" : [1e999, 2]}]"),
+                        "\"point\" must be finite"},
+                {"unsurelist.posegen", good.replace("\"posegen\" : 1", "\"posegen\" : 1, \"unsure\" : 5"), "\"unsure\" must be a list"},
         };
         for (String[] c : cases) {
             Path f = write(c[0], c[1]);

@@ -122,8 +122,8 @@ final class FileCommands {
         c.folders().used(RecentFolders.Kind.PICTURE, picture);
         c.setTool(c.lastRotateTool());
         c.view().fitPicture();
-        c.status(picture == null ? "Opened " + f.getFileName()
-                : "Opened " + f.getFileName() + " with the picture " + picture.getFileName() + "; save the project to keep it"
+        c.status((picture == null ? "Opened " + f.getFileName()
+                : "Opened " + f.getFileName() + " with the picture " + picture.getFileName() + "; save the project to keep it")
                 + (notice == null ? "" : ". " + notice));
     }
 
