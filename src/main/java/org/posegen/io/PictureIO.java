@@ -38,7 +38,9 @@ public final class PictureIO {
             }
             ImageReader reader = readers.next();
             try {
-                reader.setInput(in, true, true);
+                String format = reader.getFormatName().toLowerCase(java.util.Locale.ROOT);
+                boolean frames = format.equals("gif") || format.startsWith("tif"); // formats that hold several pictures
+                reader.setInput(in, !frames, true);
                 int w = reader.getWidth(0);
                 int h = reader.getHeight(0);
                 if (w <= 0 || h <= 0) {
@@ -50,6 +52,11 @@ public final class PictureIO {
                             + MAX_SIDE + " per side and " + (MAX_PIXELS >> 20) + " megapixels)");
                 }
                 BufferedImage img = reader.read(0);
+                int count = frames ? reader.getNumImages(true) : 1;
+                if (count > 1) {
+                    throw new InputException(file, "holds " + count + " pictures (an animated " + format.toUpperCase(java.util.Locale.ROOT)
+                            + " or a multi-page file), and Posegen poses one still picture: save the one you want as a PNG");
+                }
                 return toArgb(img);
             } finally {
                 reader.dispose();

@@ -45,6 +45,27 @@ class PictureIOTest {
     }
 
     @Test
+    void anAnimatedGifIsRefusedNamingItsFrameCountAndAStillGifIsRead() throws IOException {
+        BufferedImage frame = new BufferedImage(8, 6, BufferedImage.TYPE_INT_ARGB);
+        frame.setRGB(2, 3, 0xFFFF0000);
+        Path animated = dir.resolve("walk.gif"), still = dir.resolve("still.gif");
+        for (Path p : new Path[]{animated, still}) {
+            try (var out = Files.newOutputStream(p); var gif = new org.posegen.frames.GifWriter(out, true)) {
+                for (int i = 0; i < (p == animated ? 3 : 1); i++) {
+                    gif.write(frame, 10);
+                }
+            }
+        }
+        InputException e = assertThrows(InputException.class, () -> PictureIO.read(animated));
+        assertTrue(e.getMessage().startsWith(animated.toString()), e.getMessage());
+        assertTrue(e.getMessage().contains("holds 3 pictures (an animated GIF"), e.getMessage());
+        BufferedImage img = PictureIO.read(still);
+        assertEquals(8, img.getWidth());
+        assertEquals(0xFFFF0000, img.getRGB(2, 3));
+        assertEquals(0, img.getRGB(0, 0) >>> 24, "the GIF's transparent colour stays transparent");
+    }
+
+    @Test
     void truncatedPngIsRefused() throws IOException {
         BufferedImage img = new BufferedImage(64, 64, BufferedImage.TYPE_INT_ARGB);
         for (int i = 0; i < 64; i++) {
