@@ -80,6 +80,14 @@ public final class CharacterOptions {
             throw new org.posegen.io.InputException(rigPath(), "has " + skeleton.boneCount() + " bones; skinning binds at most "
                     + org.posegen.skinning.Weights.MAX_BONES);
         }
+        if (rig != null) {
+            String note = org.posegen.skeleton.BonesOffPicture.note(org.posegen.skeleton.BonesOffPicture.of(skeleton,
+                    org.posegen.mesh.AlphaMask.of(picture), picture.getWidth(), picture.getHeight()), skeleton.boneCount(),
+                    rigPath().toString(), imagePath().getFileName().toString());
+            if (note != null) {
+                command.commandLine().getErr().println("posegen: note: " + note);
+            }
+        }
         try (StderrProgress p = StderrProgress.start("binding " + imagePath().getFileName() + " to " + skeleton.boneCount()
                 + " bones (" + skinning.id() + " skinning)", 0)) {
             return RiggedCharacter.bind(picture, skeleton, settings());

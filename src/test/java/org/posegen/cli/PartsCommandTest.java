@@ -1,6 +1,7 @@
 package org.posegen.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
@@ -74,6 +75,27 @@ class PartsCommandTest {
                 assertEquals(0, Double.parseDouble(f[leg]), 0, "an arm vertex weighted to a leg: " + row);
             }
         }
+    }
+
+    @Test
+    void aRigMadeForAnotherPictureIsNotedNamingTheBonesOffThePicture() throws IOException {
+        Path out = dir.resolve("map.png"), moved = dir.resolve("moved.rig.json");
+        cli.run("parts", "--image", cli.picture.toString(), "--rig", cli.rig.toString(), "--out", out.toString());
+        assertEquals(0, cli.exit, cli.err);
+        assertFalse(cli.err.contains("note"), "a rig over its picture gets no note: " + cli.err);
+        var rig = org.posegen.io.RigIO.read(cli.rig);
+        java.util.List<org.posegen.skeleton.BoneData> bones = new java.util.ArrayList<>();
+        for (int b = 0; b < rig.boneCount(); b++) { // the whole rig shifted down past the picture's bottom, but the head
+            var d = rig.bone(b);
+            bones.add(d.name().equals("head") ? d : d.withPositions(d.startX(), d.startY() + 1000, d.endX(), d.endY() + 1000));
+        }
+        org.posegen.io.RigIO.write(moved, rig.withBones(bones));
+        cli.run("parts", "--image", cli.picture.toString(), "--rig", moved.toString(), "--out", out.toString());
+        assertEquals(0, cli.exit, "a note, not a refusal: " + cli.err);
+        int n = rig.boneCount() - 1;
+        assertTrue(cli.err.contains("posegen: note: " + moved + ": " + n + " of " + rig.boneCount() + " bones ("), cli.err);
+        assertTrue(cli.err.contains("lie outside biped.png's opaque area"), cli.err);
+        assertFalse(cli.err.contains("head"), "the head is over the picture: " + cli.err);
     }
 
     @Test
