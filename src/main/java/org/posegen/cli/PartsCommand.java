@@ -28,7 +28,11 @@ final class PartsCommand implements Callable<Integer> {
         character.validate();
         OutputTarget.file(out, ".png", character.inputs()); // before the work: never an input, a PNG name
         RiggedCharacter c = character.load();
-        PartMap map = Parts.map(c);
+        PartMap map;
+        try (StderrProgress p = StderrProgress.start("finding the " + org.posegen.parts.PartGroups.of(c.rig()).partCount()
+                + " body parts of " + character.imagePath().getFileName(), 0)) {
+            map = Parts.map(c);
+        }
         AtomicFiles.writePng(out, PartMapImage.of(map));
         int[] areas = map.areas();
         StringBuilder sb = new StringBuilder();

@@ -19,9 +19,16 @@ public final class PartsOption {
         return mode == Mode.AUTO;
     }
 
-    /** The parted character when --parts auto, else null. */
+    /** The parted character when --parts auto, else null; a progress line on stderr when cutting takes a while. */
     PartedCharacter apply(RiggedCharacter c) {
-        return auto() ? PartedCharacter.of(c) : null;
+        if (!auto()) {
+            return null;
+        }
+        int n = org.posegen.parts.PartGroups.of(c.rig()).partCount();
+        try (StderrProgress p = StderrProgress.start("cutting " + c.picture().getWidth() + "x" + c.picture().getHeight()
+                + " picture into " + n + " body parts", 0)) {
+            return PartedCharacter.of(c);
+        }
     }
 
     /** Parses auto|none. */
