@@ -35,8 +35,7 @@ public final class MoveTool extends Tool {
     @Override
     public String hint(ToolContext c) {
         int check = c.model().display().fitCheck().toCheck(c.model().rig()).size();
-        return (check == 0 ? "" : check + (check == 1 ? " joint" : " joints") + " to check (red: the fit is unsure of "
-                + (check == 1 ? "it" : "them") + "). ")
+        return (check == 0 ? "" : check + (check == 1 ? " joint" : " joints") + " to check (red). ")
                 + "Fitting: drag a yellow control point to move a joint, drag a bone to move it with its children;"
                 + " the picture is bound again when you let go";
     }

@@ -189,7 +189,7 @@ class ToolsTest {
         model.loader().showFit(new org.posegen.editor.AutoFit.Outcome(model.rig(), org.posegen.editor.FitCheck.of(java.util.List.of(
                 new org.posegen.skeleton.fit.UnsureJoint("head", false, head.endX(), head.endY()),
                 new org.posegen.skeleton.fit.UnsureJoint("upper_leg_l", false, knee.endX(), knee.endY()))), "fitted", true));
-        assertTrue(move.hint(context).startsWith("2 joints to check (red: the fit is unsure of them). Fitting:"), move.hint(context));
+        assertTrue(move.hint(context).startsWith("2 joints to check (red). Fitting:"), move.hint(context));
         WeightBrushTool b = new WeightBrushTool();
         assertTrue(b.hint(context).startsWith("Paint weights of the bone you press on"), b.hint(context));
         model.setMode(org.posegen.editor.document.Mode.FIT);
