@@ -26,15 +26,16 @@ public final class BipedFit {
      */
     public static FitResult fit(BufferedImage picture) {
         WorkMask m = WorkMask.of(picture);
+        Ink ink = Ink.of(picture, m);
         Placement a = null, b = null;
         FitException failure = null;
         try {
-            a = Placement.fit(m);
+            a = Placement.fit(m, ink);
         } catch (FitException e) {
             failure = e;
         }
         try {
-            b = Placement.fit(m.mirrored());
+            b = Placement.fit(m.mirrored(), ink.mirrored());
         } catch (FitException e) {
             failure = failure == null ? e : failure;
         }

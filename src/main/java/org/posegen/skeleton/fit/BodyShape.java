@@ -75,6 +75,32 @@ final class BodyShape {
         return false;
     }
 
+    /**
+     * The point {@code ratio} of the way along an arm from its shoulder to arc {@code s1} of its
+     * trace: along the trace from arc {@code s0}, where it leaves the torso, but from the shoulder
+     * itself when that sits well above (6 % of the height, blended over 2 % either side: an arm
+     * hanging along the body leaves it low, at the armpit or further down).
+     */
+    static double[] fromShoulder(double[] shoulder, Trace t, double s0, double s1, double ratio, double height) {
+        double[] p0 = t.pointAt(s0), along = t.pointAt(s0 + ratio * (s1 - s0)), from = alongFrom(shoulder, t, s0, s1, ratio);
+        double w = Placement.evidence(Math.hypot(p0[0] - shoulder[0], p0[1] - shoulder[1]), 0.06 * height, 0.02 * height);
+        return new double[]{w * from[0] + (1 - w) * along[0], w * from[1] + (1 - w) * along[1]};
+    }
+
+    /**
+     * The point {@code ratio} of the way along the line from {@code joint} to the trace's point at arc
+     * {@code s0} and on along the trace to arc {@code s1} (a limb from its root joint, which may sit
+     * away from where the limb's path leaves the torso: a shoulder above an armpit low on the body).
+     */
+    static double[] alongFrom(double[] joint, Trace t, double s0, double s1, double ratio) {
+        double[] p0 = t.pointAt(s0);
+        double d = Math.hypot(p0[0] - joint[0], p0[1] - joint[1]), want = ratio * (d + s1 - s0);
+        if (want >= d) {
+            return t.pointAt(s0 + want - d);
+        }
+        return new double[]{joint[0] + (p0[0] - joint[0]) * want / d, joint[1] + (p0[1] - joint[1]) * want / d};
+    }
+
     /** The middle of the run of opaque cells of the row through {@code p} that holds it (its x when outside). */
     static double runMiddle(WorkMask m, double[] p) {
         int x = (int) Math.floor(p[0]), y = (int) Math.floor(p[1]);

@@ -3,7 +3,10 @@ package org.posegen.skeleton.fit;
 import org.posegen.skeleton.BoneData;
 import org.posegen.skeleton.SkeletonData;
 
-/** Finds bones that cross each other (bones sharing a joint may touch there). */
+/**
+ * Finds bones that cross each other (bones sharing a joint may touch there). An arm may cross the
+ * spine: a forearm or hand laid over the body does in the picture.
+ */
 final class Crossings {
     private Crossings() {
     }
@@ -14,7 +17,7 @@ final class Crossings {
         for (int i = 0; i < n; i++) {
             for (int k = i + 1; k < n; k++) {
                 BoneData a = rig.bone(i), b = rig.bone(k);
-                if (sharesEnd(a, b)) {
+                if (sharesEnd(a, b) || overBody(a, b) || overBody(b, a)) {
                     continue;
                 }
                 if (cross(a.startX(), a.startY(), a.endX(), a.endY(), b.startX(), b.startY(), b.endX(), b.endY())) {
@@ -23,6 +26,11 @@ final class Crossings {
             }
         }
         return null;
+    }
+
+    private static boolean overBody(BoneData arm, BoneData body) {
+        String n = arm.name();
+        return body.name().equals("spine") && (n.startsWith("upper_arm_") || n.startsWith("lower_arm_") || n.startsWith("hand_"));
     }
 
     private static boolean sharesEnd(BoneData a, BoneData b) {

@@ -36,9 +36,12 @@ final class Placement {
     /** The mask before any cut (a wrist where a hand on the hip rejoins the body is centred on it, not on the cut). */
     private final WorkMask drawn;
     private final boolean[] loopArm = new boolean[2];
+    /** The drawing's lines (an arm over the body shows only there). */
+    private final Ink ink;
 
-    private Placement(WorkMask m, WorkMask drawn, float[] inside, double top, double height, Cuts.Plan plan, boolean mayCut) {
+    private Placement(WorkMask m, WorkMask drawn, Ink ink, float[] inside, double top, double height, Cuts.Plan plan, boolean mayCut) {
         this.drawn = drawn;
+        this.ink = ink;
         this.m = m;
         this.inside = inside;
         this.top = top;
@@ -53,7 +56,7 @@ final class Placement {
      *
      * @throws FitException when the silhouette is not a biped
      */
-    static Placement fit(WorkMask m0) {
+    static Placement fit(WorkMask m0, Ink ink) {
         int top = m0.h, bottom = -1;
         for (int i = 0; i < m0.in.length; i++) {
             if (m0.in[i]) {
@@ -73,7 +76,7 @@ final class Placement {
             try {
                 List<Extremities.End> ends = Extremities.find(m, inside, g, height);
                 Extremities.Ends e = Extremities.match(ends, m, top, height);
-                Placement p = new Placement(m, m0, inside, top, height, plan, pass < PASSES - 1);
+                Placement p = new Placement(m, m0, ink, inside, top, height, plan, pass < PASSES - 1);
                 p.place(g, e, ends.size());
                 return p;
             } catch (Cuts.Needed n) {
@@ -181,6 +184,9 @@ final class Placement {
                 placeLoopArm(limbs[side], rootArc[side], rLimb[side], 4 + 4 * side);
             } else {
                 placeArm(limbs[side], rootArc[side], 4 + 4 * side);
+                if (plan.alongBody[side]) {
+                    overBody(limbs[side], rootArc[side], rLimb[side], 4 + 4 * side, 1 - 2 * side);
+                }
             }
             placeLeg(limbs[2 + side], rootArc[2 + side], 12 + 4 * side);
         }
@@ -342,6 +348,16 @@ final class Placement {
     }
 
 
+    /** An arm cut free along the body whose forearm the drawing's lines show over the body ({@link ArmOverBody}). */
+    private void overBody(Trace t, double s0, double r, int j, int inward) {
+        ArmOverBody.Found f = ArmOverBody.find(drawn, ink, t, s0, r, height, inward); // the cut along the body crosses the forearm
+        if (f != null) {
+            set(j + 1, f.elbow());
+            set(j + 2, f.wrist());
+            set(j + 3, f.tip());
+        }
+    }
+
     /**
      * An arm making a loop with the body: the elbow at the bend; the wrist where the arm rejoins the
      * body, a quarter of the forearm's width on from the middle of its cross-section through the
@@ -409,7 +425,9 @@ final class Placement {
         double[] f = t.farthestFromChord(i0, i1, i0, i1);
         boolean cut = j < 12 ? plan.alongBody[(j - 5) / 4] : plan.legs; // the path along a cut bends where the cut does
         double shown = i1 - i0 > 2 && !cut ? evidence(f[1], 0.1 * chord, 0.03 * chord) : 0;
-        double[] bend = t.pointAt(f[2]), prop = t.pointAt(s0 + ratio * (s1 - s0));
+        double[] bend = t.pointAt(f[2]), prop = j < 12 // an arm from its shoulder
+                ? BodyShape.fromShoulder(new double[]{joints[2 * j - 2], joints[2 * j - 1]}, t, s0, s1, ratio, height)
+                : t.pointAt(s0 + ratio * (s1 - s0));
         set(j, new double[]{shown * bend[0] + (1 - shown) * prop[0], shown * bend[1] + (1 - shown) * prop[1]});
         confidence[j] = shown * clamp(0.5 + f[1] / (0.2 * chord)) + (1 - shown) * 0.45;
     }
@@ -467,7 +485,7 @@ final class Placement {
      * How clearly a measure shows a joint: 0 below {@code threshold - band}, 1 above
      * {@code threshold + band}, smooth between (a measure near its threshold blends the two placements).
      */
-    private static double evidence(double measure, double threshold, double band) {
+    static double evidence(double measure, double threshold, double band) {
         double t = clamp((measure - threshold + band) / (2 * band));
         return t * t * (3 - 2 * t);
     }
