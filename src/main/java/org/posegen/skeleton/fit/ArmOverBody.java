@@ -32,32 +32,52 @@ final class ArmOverBody {
      * turning towards {@code inward} (+1 the picture's right), or null when the lines show none.
      */
     static Found find(WorkMask m, Ink ink, Trace t, double s0, double rArm, double height, int inward) {
+        java.util.List<double[]> found = new java.util.ArrayList<>(); // x, y, ux, uy, run
         double best = MIN_RUN * height;
-        double[] bestE = null, bestU = null;
         for (double a = s0 + ELBOW_FROM * height; a <= s0 + ELBOW_TO * height && a <= t.length(); a += 0.5) {
             double[] e = t.pointAt(a);
             for (int deg = 30; deg <= 135; deg += 5) {
                 double phi = Math.toRadians(deg);
                 double[] u = {inward * Math.sin(phi), Math.cos(phi)};
                 double run = run(m, ink, e, u, rArm, LONGEST * height, null);
-                if (run > best) {
-                    best = run;
-                    bestE = e;
-                    bestU = u;
+                if (run >= best - 1) {
+                    found.add(new double[]{e[0], e[1], u[0], u[1], run});
+                    best = Math.max(best, run);
                 }
             }
         }
-        if (bestE == null) {
+        // the longest strip with those nearly as long beside it, pooled (so that the forearm does not
+        // jump from one strip to the next as the outline changes by a fraction of a cell): the axis
+        // through the middles between the lines, from the first third of each run to the last
+        double[] longest = null;
+        for (double[] f : found) {
+            longest = longest == null || f[4] > longest[4] ? f : longest;
+        }
+        if (longest == null || best <= MIN_RUN * height) {
             return null;
         }
-        // the forearm's axis: the middle between its two lines, from the first third of the run to the last
-        java.util.List<double[]> mids = new java.util.ArrayList<>();
-        run(m, ink, bestE, bestU, rArm, LONGEST * height, mids);
-        double[] a = mean(mids, 0, mids.size() / 3), b = mean(mids, mids.size() - mids.size() / 3, mids.size());
+        double[] a = {0, 0}, b = {0, 0}, first = {0, 0}, last = {0, 0};
+        double n = 0;
+        for (double[] f : found) {
+            if (f[4] >= best - 1 && Math.hypot(f[0] - longest[0], f[1] - longest[1]) <= rArm / 2
+                    && f[2] * longest[2] + f[3] * longest[3] >= Math.cos(Math.toRadians(12))) {
+                java.util.List<double[]> mids = new java.util.ArrayList<>();
+                run(m, ink, new double[]{f[0], f[1]}, new double[]{f[2], f[3]}, rArm, LONGEST * height, mids);
+                add(a, mean(mids, 0, mids.size() / 3));
+                add(b, mean(mids, mids.size() - mids.size() / 3, mids.size()));
+                add(first, mids.get(0));
+                add(last, mids.get(mids.size() - 1));
+                n++;
+            }
+        }
         double len = Math.hypot(b[0] - a[0], b[1] - a[1]);
-        double[] u = len < 1 ? bestU : new double[]{(b[0] - a[0]) / len, (b[1] - a[1]) / len};
-        double[] first = mids.get(0), last = mids.get(mids.size() - 1);
-        double[] elbow = onAxis(a, u, first), end = onAxis(a, u, last);
+        double[] u = len < 1e-9 ? new double[]{longest[2], longest[3]} : new double[]{(b[0] - a[0]) / len, (b[1] - a[1]) / len};
+        for (double[] p : new double[][]{a, first, last}) {
+            p[0] /= n;
+            p[1] /= n;
+        }
+        double[] elbow = meets(t, a, u, s0 + ELBOW_FROM * height, s0 + ELBOW_TO * height + rArm), end = onAxis(a, u, last);
+        elbow = elbow != null ? elbow : onAxis(a, u, first);
         double run = Math.hypot(end[0] - elbow[0], end[1] - elbow[1]);
         double[][] hand = hand(m, ink, elbow, u, run, rArm, height);
         if (hand != null) {
@@ -101,6 +121,11 @@ final class ArmOverBody {
         return good;
     }
 
+    private static void add(double[] sum, double[] p) {
+        sum[0] += p[0];
+        sum[1] += p[1];
+    }
+
     private static double[] mean(java.util.List<double[]> p, int from, int to) {
         double x = 0, y = 0;
         to = Math.max(to, from + 1);
@@ -109,6 +134,23 @@ final class ArmOverBody {
             y += p.get(i)[1];
         }
         return new double[]{x / (to - from), y / (to - from)};
+    }
+
+    /** Where the line through {@code a} along {@code u} crosses the trace between arcs {@code from} and {@code to} (the elbow on the upper arm), or null. */
+    private static double[] meets(Trace t, double[] a, double[] u, double from, double to) {
+        double[] prev = null;
+        double prevSide = 0;
+        for (double s = from; s <= Math.min(to, t.length()); s += 0.5) {
+            double[] p = t.pointAt(s);
+            double side = (p[0] - a[0]) * -u[1] + (p[1] - a[1]) * u[0];
+            if (prev != null && prevSide * side <= 0 && prevSide != side) {
+                double f = prevSide / (prevSide - side);
+                return new double[]{prev[0] + f * (p[0] - prev[0]), prev[1] + f * (p[1] - prev[1])};
+            }
+            prev = p;
+            prevSide = side;
+        }
+        return null;
     }
 
     /** The foot of the perpendicular from {@code p} on the line through {@code a} along unit {@code u}. */

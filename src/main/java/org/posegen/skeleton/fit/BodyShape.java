@@ -79,12 +79,13 @@ final class BodyShape {
      * The point {@code ratio} of the way along an arm from its shoulder to arc {@code s1} of its
      * trace: along the trace from arc {@code s0}, where it leaves the torso, but from the shoulder
      * itself when that sits well above (6 % of the height, blended over 2 % either side: an arm
-     * hanging along the body leaves it low, at the armpit or further down).
+     * hanging along the body leaves it low, at the armpit or further down). The point, and the
+     * weight (0..1) of the line from the shoulder in it.
      */
     static double[] fromShoulder(double[] shoulder, Trace t, double s0, double s1, double ratio, double height) {
         double[] p0 = t.pointAt(s0), along = t.pointAt(s0 + ratio * (s1 - s0)), from = alongFrom(shoulder, t, s0, s1, ratio);
         double w = Placement.evidence(Math.hypot(p0[0] - shoulder[0], p0[1] - shoulder[1]), 0.06 * height, 0.02 * height);
-        return new double[]{w * from[0] + (1 - w) * along[0], w * from[1] + (1 - w) * along[1]};
+        return new double[]{w * from[0] + (1 - w) * along[0], w * from[1] + (1 - w) * along[1], w};
     }
 
     /**

@@ -358,39 +358,13 @@ final class Placement {
         }
     }
 
-    /**
-     * An arm making a loop with the body: the elbow at the bend; the wrist where the arm rejoins the
-     * body, a quarter of the forearm's width on from the middle of its cross-section through the
-     * lowest point of the hole; the hand's tip a hand's length (6% of the height) further on, over
-     * the body the hand lies on.
-     */
+    /** An arm making a loop with the body: the elbow at the bend, the wrist and tip where the arm rejoins the body ({@link LoopArm}). */
     private void placeLoopArm(Trace t, double s0, double r, int j) {
         double sE = Math.max(s0, t.length() - r);
         placeMiddle(t, s0, sE, 0.52, j + 1);
-        double[] elbow = {joints[2 * (j + 1)], joints[2 * (j + 1) + 1]}, hole = t.pointAt(sE);
-        for (double[] p : plan.loopEnds) {
-            if (Math.hypot(p[0] - hole[0], p[1] - hole[1]) < 0.1 * height) {
-                hole = p;
-            }
-        }
-        // the hole's lowest point is on the forearm's upper edge: the wrist is the middle of the
-        // forearm's cross-section there, between the hole and the outline below it
-        double dx = hole[0] - elbow[0], dy = hole[1] - elbow[1], len = Math.max(1e-9, Math.hypot(dx, dy));
-        double nx = -dy / len, ny = dx / len;
-        if (ny < 0) {
-            nx = -nx;
-            ny = -ny;
-        }
-        double[] start = {hole[0] + 0.5 * nx, hole[1] + 0.5 * ny};
-        double across = CentreLine.edge(m, start, nx, ny, 4 * r + 2);
-        double half = Double.isNaN(across) ? r : 0.5 * (across + 0.5);
-        double[] c = {hole[0] + half * nx, hole[1] + half * ny};
-        dx = c[0] - elbow[0];
-        dy = c[1] - elbow[1];
-        len = Math.max(1e-9, Math.hypot(dx, dy));
-        double[] w = {c[0] + 0.5 * half * dx / len, c[1] + 0.5 * half * dy / len}; // a little on, where the hand begins
-        set(j + 2, w);
-        set(j + 3, new double[]{w[0] + 0.06 * height * dx / len, w[1] + 0.06 * height * dy / len});
+        double[][] w = LoopArm.wristAndTip(m, plan.loopEnds, new double[]{joints[2 * (j + 1)], joints[2 * (j + 1) + 1]}, t.pointAt(sE), r, height);
+        set(j + 2, w[0]);
+        set(j + 3, w[1]);
         confidence[j + 2] = 0.55;
         confidence[j + 3] = 0.35;
     }
@@ -429,7 +403,8 @@ final class Placement {
                 ? BodyShape.fromShoulder(new double[]{joints[2 * j - 2], joints[2 * j - 1]}, t, s0, s1, ratio, height)
                 : t.pointAt(s0 + ratio * (s1 - s0));
         set(j, new double[]{shown * bend[0] + (1 - shown) * prop[0], shown * bend[1] + (1 - shown) * prop[1]});
-        confidence[j] = shown * clamp(0.5 + f[1] / (0.2 * chord)) + (1 - shown) * 0.45;
+        // an elbow on an upper arm the body hides (from the shoulder, past where the path leaves it) is made up
+        confidence[j] = (shown * clamp(0.5 + f[1] / (0.2 * chord)) + (1 - shown) * 0.45) * (prop.length > 2 ? 1 - 0.3 * prop[2] : 1);
     }
 
     /**

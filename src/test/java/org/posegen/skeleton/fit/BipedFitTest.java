@@ -35,10 +35,13 @@ class BipedFitTest {
     }
 
     /**
-     * Mean <= 2.5 % and largest <= 8 % of the height on every picture but one whose arm the alpha
-     * does not show: the doctor, whose left forearm and hand lie over her coat (measured: mean 4.34 %,
-     * largest 19.84 %, her hand's tip). On every picture, that one included, a joint more than 8 %
-     * off must be one the fit says it is unsure of.
+     * Mean <= 2.5 % and largest <= 8 % of the height on every picture but one: the doctor (measured:
+     * mean 2.78 %, largest 8.24 %, her right hip). Her left forearm and hand, which lie over her coat,
+     * are found from the drawing's lines (within 12 px); what is left is her hips and knees under the
+     * coat and the skirt: the legs are parted by a cut from the skirt's hem up to where hips usually
+     * are, while her hips, at the coat's hem, lie 0.39 of her height below the shoulders (0.23 to
+     * 0.35 on every other picture), 47-57 px lower. On every picture, that one included, a joint
+     * more than 8 % off must be one the fit says it is unsure of.
      */
     @Test
     void everyPictureOfTheTestSetIsWithinTheTargets() {
@@ -51,7 +54,7 @@ class BipedFitTest {
             FitCases.Error t = FitCases.error(FitCases.template(c.picture()), c);
             table.append(String.format(Locale.ROOT, "%-45s fit mean %.2f%% max %.2f%% (%s); template mean %.2f%% max %.2f%%%n",
                     c.name(), e.mean(), e.max(), e.worst(), t.mean(), t.max()));
-            if (HIDDEN_ARMS.stream().noneMatch(c.name()::startsWith)) {
+            if (HIDDEN_HIPS.stream().noneMatch(c.name()::startsWith)) {
                 ok &= e.mean() <= 2.5 && e.max() <= 8;
             }
             for (int j = 0; j < Biped.JOINT_COUNT; j++) {
@@ -66,8 +69,33 @@ class BipedFitTest {
                 + cases.size());
     }
 
-    /** The pictures whose arms lie over the body, out of the silhouette's sight (see above). */
-    static final List<String> HIDDEN_ARMS = List.of("doctor");
+    /** The pictures whose hips a garment hides lower than a person's proportions put them (see above). */
+    static final List<String> HIDDEN_HIPS = List.of("doctor");
+
+    /**
+     * The doctor's left forearm and hand lie over her coat, so the alpha shows no arm there; the
+     * drawing's lines do: her wrist and hand tip are found within 2 % of her height. The same
+     * silhouette in one flat colour (no lines) leaves the arm hanging along the coat as before, so
+     * the lines, not the outline, found it.
+     */
+    @Test
+    void aForearmDrawnOverTheBodyIsFoundFromTheDrawnLines() {
+        int doctor = 3;
+        FitCases.Case c = cases.get(doctor);
+        BufferedImage flat = blank(c.picture().getWidth(), c.picture().getHeight());
+        for (int y = 0; y < flat.getHeight(); y++) {
+            for (int x = 0; x < flat.getWidth(); x++) {
+                flat.setRGB(x, y, (c.picture().getRGB(x, y) & 0xFF000000) | 0xE0C0A0);
+            }
+        }
+        double[] lines = Biped.joints(fits[doctor].rig()), none = Biped.joints(BipedFit.fit(flat).rig());
+        for (int j : new int[]{10, 11}) { // lower_arm_r (the wrist), hand_r (the tip): her left, the picture's right
+            double found = Math.hypot(lines[2 * j] - c.truth()[2 * j], lines[2 * j + 1] - c.truth()[2 * j + 1]) / c.height();
+            double flatOff = Math.hypot(none[2 * j] - c.truth()[2 * j], none[2 * j + 1] - c.truth()[2 * j + 1]) / c.height();
+            assertTrue(found <= 0.02, Biped.JOINTS.get(j) + " is " + 100 * found + "% off");
+            assertTrue(flatOff > 0.05, Biped.JOINTS.get(j) + " without lines is " + 100 * flatOff + "% off: found from the outline?");
+        }
+    }
 
     @Test
     void leftAndRightAreNeverSwapped() {
