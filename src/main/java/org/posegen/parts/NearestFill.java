@@ -16,6 +16,22 @@ final class NearestFill {
      * With no known pixel at all nothing changes.
      */
     static void fill(int[] rgb, boolean[] known, boolean[] wanted, int w, int h) {
+        int[] site = sites(known, w, h);
+        if (site == null) {
+            return;
+        }
+        for (int i = 0; i < site.length; i++) {
+            if (wanted[i] && !known[i]) {
+                rgb[i] = rgb[site[i]];
+            }
+        }
+    }
+
+    /**
+     * Per pixel of a {@code w x h} box the index of the nearest pixel where {@code known} is true
+     * (a known pixel is its own), or null when no pixel is known.
+     */
+    static int[] sites(boolean[] known, int w, int h) {
         int n = w * h;
         int[] site = new int[n];
         boolean any = false;
@@ -24,7 +40,7 @@ final class NearestFill {
             any |= known[i];
         }
         if (!any) {
-            return;
+            return null;
         }
         int[] xs = new int[n], ys = new int[n]; // each pixel's x and y, so a distance needs no division
         for (int i = 0; i < n; i++) {
@@ -65,11 +81,7 @@ final class NearestFill {
                 }
             }
         }
-        for (int i = 0; i < n; i++) {
-            if (wanted[i] && !known[i] && site[i] >= 0) {
-                rgb[i] = rgb[site[i]];
-            }
-        }
+        return site;
     }
 
     private static void relax(int[] site, int i, int j, int x, int y, int[] xs, int[] ys) {

@@ -7,9 +7,10 @@ import java.util.List;
 
 /**
  * One texture per part: the part's own pixels of the picture, plus its pixels hidden under parts
- * drawn in front of it, filled from the part's own pixels: each takes the colour of the nearest own
- * pixel that is not on or next to a drawn line ({@link NearestFill}), so stripes running into the
- * hidden area continue and outlines are not smeared into it.
+ * drawn in front of it, filled from the part's own pixels by patches ({@link PatchFill}): each copies
+ * an own pixel that is not on or next to a drawn line, where the patch round it looks most like the
+ * patch round the hidden pixel, so stripes and checks running into the hidden area continue and
+ * outlines are not smeared into it.
  *
  * <p>Where a part continues under another is estimated as the pixels that the picture shows fully
  * opaque, that belong to a part drawn in front of it, and that lie inside the part's convex hull or
@@ -37,6 +38,11 @@ public final class PartLayers {
 
     /** The layers of a part map over its picture ({@code argb}: straight ARGB, row by row). */
     public static PartLayers compute(PartMap map, int[] argb) {
+        return compute(map, argb, PatchFill::fill);
+    }
+
+    /** The same with another fill of the hidden pixels (tests measure the nearest fill against it). */
+    static PartLayers compute(PartMap map, int[] argb, PixelFill fill) {
         int w = map.width(), h = map.height();
         if (argb.length != w * h) {
             throw new IllegalArgumentException("picture has " + argb.length + " pixels, the part map " + w * h);
@@ -91,6 +97,7 @@ public final class PartLayers {
             }
             int bw = x1 - x0 + 1, bh = y1 - y0 + 1;
             int[] rgb = new int[bw * bh];
+            boolean[] seen = new boolean[bw * bh];
             boolean[] known = new boolean[bw * bh];
             boolean[] wanted = new boolean[bw * bh];
             int threshold = Math.max(1, (maxAlpha + 1) / 2);
@@ -109,14 +116,15 @@ public final class PartLayers {
             for (int y = y0; y <= y1; y++) {
                 for (int x = x0; x <= x1; x++) {
                     int i = y * w + x, j = (y - y0) * bw + x - x0;
-                    if (label[i] == p && (argb[i] >>> 24) >= threshold && !nearLine[j]) {
-                        known[j] = true;
+                    if (label[i] == p && (argb[i] >>> 24) >= threshold) {
+                        seen[j] = true;
+                        known[j] = !nearLine[j];
                         rgb[j] = argb[i] & 0xFFFFFF;
                     }
                     wanted[j] = hp.get(i);
                 }
             }
-            NearestFill.fill(rgb, known, wanted, bw, bh);
+            fill.fill(rgb, seen, known, wanted, bw, bh);
             for (int i = hp.nextSetBit(0); i >= 0; i = hp.nextSetBit(i + 1)) {
                 int x = i % w, y = i / w;
                 t[i] = (argb[i] & 0xFF000000) | rgb[(y - y0) * bw + x - x0];

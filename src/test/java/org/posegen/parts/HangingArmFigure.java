@@ -20,7 +20,8 @@ import org.posegen.skeleton.SkeletonData;
  * shapes, anti-aliased), with its fitted biped rig and the ground truth the picture hides: the
  * torso's full shape (also under the arms) and each arm's shape. {@code variant} changes the
  * proportions and colours: 0 green sleeves on a red shirt, 1 sleeves of the shirt's colour (only
- * the outline tells them apart), 2 a wider figure with striped shirt and arms further inside.
+ * the outline tells them apart), 2 a wider figure with striped shirt and arms further inside, 3 the
+ * same with a checked shirt (10 px squares, so what the arm hides continues a pattern in both directions).
  */
 final class HangingArmFigure {
     final BufferedImage picture;
@@ -52,11 +53,11 @@ final class HangingArmFigure {
     static HangingArmFigure draw(int variant) {
         int w = 260, h = 380;
         double cx = 130;
-        double tw = variant == 2 ? 100 : 84;          // torso width
+        double tw = variant >= 2 ? 100 : 84;          // torso width
         double tx0 = cx - tw / 2, tx1 = cx + tw / 2;
         double ty0 = 96, ty1 = 236;
         double armW = 26;
-        double inset = variant == 2 ? 14 : 10;        // how far the arm lies over the torso
+        double inset = variant >= 2 ? 14 : 10;        // how far the arm lies over the torso
         double axL = tx0 + inset - armW / 2, axR = tx1 - inset + armW / 2; // arm centre lines
         Color shirtC = new Color(196, 62, 58);
         Color sleeve = variant == 1 ? shirtC : new Color(64, 140, 84);
@@ -86,11 +87,16 @@ final class HangingArmFigure {
             t.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
             t.setStroke(new BasicStroke(3f));
             fill(t, torsoS, shirtC, ink);
-            if (variant == 2) {
+            if (variant >= 2) {
                 t.setColor(new Color(250, 236, 200));
                 t.setClip(torsoS);
-                for (double y = ty0 + 14; y < ty1; y += 22) {
+                for (double y = ty0 + 14; y < ty1 && variant == 2; y += 22) {
                     t.fill(new java.awt.geom.Rectangle2D.Double(tx0, y, tw, 9));
+                }
+                for (int y = (int) ty0; y < ty1 && variant == 3; y += 10) {
+                    for (int x = (int) tx0 + (y - (int) ty0) % 20; x < tx1; x += 20) {
+                        t.fill(new java.awt.geom.Rectangle2D.Double(x, y, 10, 10));
+                    }
                 }
                 t.setClip(null);
                 t.setColor(ink);
