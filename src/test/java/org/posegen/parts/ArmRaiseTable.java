@@ -20,7 +20,7 @@ public final class ArmRaiseTable {
         Path dir = Path.of(args.length > 0 ? args[0] : "target/arm-raise");
         Files.createDirectories(dir);
         try (OffscreenRenderer r = new OffscreenRenderer()) {
-            for (int v = 0; v < 3; v++) {
+            for (int v = 0; v < 4; v++) {
                 HangingArmFigure f = HangingArmFigure.draw(v);
                 for (double angle : new double[]{290, 330}) {
                     for (SkinningMethod m : SkinningMethod.values()) {

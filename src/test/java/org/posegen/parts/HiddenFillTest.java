@@ -38,18 +38,18 @@ class HiddenFillTest {
         int[] argb = argb(c.picture());
         double patch = uncoveredError(f, map, PartLayers.compute(map, argb));
         double nearest = uncoveredError(f, map, PartLayers.compute(map, argb, PatchFillTest.NEAREST));
-        assertTrue(patch < 0.6 * nearest, "uncovered torso off by " + patch + " (nearest fill: " + nearest + ")");
+        assertTrue(patch < 0.3 * nearest, "uncovered torso off by " + patch + " (nearest fill: " + nearest + ")");
     }
 
     @Test
-    void stripesUnderTheArmAreNoWorseThanTheNearestFillKeepsThem() {
+    void stripesUnderTheArmKeepTheirEdgesBetterThanTheNearestFill() {
         HangingArmFigure f = HangingArmFigure.draw(2);
         RiggedCharacter c = PartMapTest.figure(f);
         PartMap map = Parts.map(c);
         int[] argb = argb(c.picture());
         double patch = uncoveredError(f, map, PartLayers.compute(map, argb));
         double nearest = uncoveredError(f, map, PartLayers.compute(map, argb, PatchFillTest.NEAREST));
-        assertTrue(patch <= nearest + 2, "uncovered torso off by " + patch + " (nearest fill: " + nearest + ")");
+        assertTrue(patch < 0.8 * nearest, "uncovered torso off by " + patch + " (nearest fill: " + nearest + ")");
     }
 
     @Test
