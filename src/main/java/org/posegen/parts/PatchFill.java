@@ -40,6 +40,47 @@ final class PatchFill {
     }
 
     /**
+     * The best source found so far for one pixel to fill, at (x, y) of its level, and its patch
+     * distance; one per level, started again for each pixel.
+     */
+    private static final class Best {
+        final PatchLevel v;
+        int x;
+        int y;
+        int source;
+        long d;
+
+        Best(PatchLevel v) {
+            this.v = v;
+        }
+
+        Best start(int x, int y, int source) {
+            this.x = x;
+            this.y = y;
+            this.source = source;
+            this.d = source < 0 ? Long.MAX_VALUE : v.distance(x, y, source, Long.MAX_VALUE);
+            return this;
+        }
+
+        /** Takes source s (a known pixel, or -1 for none) if its patch is nearer. */
+        void consider(int s) {
+            if (s >= 0 && s != source) {
+                long e = v.distance(x, y, s, d);
+                if (e < d) {
+                    d = e;
+                    source = s;
+                }
+            }
+        }
+
+        /** Considers the source of the pixel to fill at (nx, ny), shifted by the step from there to here. */
+        void considerNeighbour(int nx, int ny) {
+            int m = nx < 0 || ny < 0 || nx >= v.w || ny >= v.h ? -1 : v.match[ny * v.w + nx];
+            consider(m < 0 ? -1 : v.source(m % v.w + x - nx, m / v.w + y - ny));
+        }
+    }
+
+    /**
      * Fills {@code rgb} (0xRRGGBB per pixel of a {@code w x h} box) where {@code known} is false, for
      * the pixels where {@code wanted} is true, copying known pixels only; {@code seen} pixels (known
      * ones and others of the part, such as its drawn lines, whose colours {@code rgb} holds) are
@@ -112,6 +153,7 @@ final class PatchFill {
     private static void grow(PatchLevel v, int[] offsets, long[] random) {
         int w = v.w, h = v.h, r = PatchLevel.RADIUS;
         v.filled = new boolean[w * h];
+        Best probe = new Best(v);
         int[] seen = new int[w * h]; // per pixel to fill the seen or filled pixels of its patch
         int[][] bucket = new int[PatchLevel.AREA + 1][];
         int[] size = new int[PatchLevel.AREA + 1];
@@ -134,25 +176,16 @@ final class PatchFill {
                 continue; // filled, or pushed again since with more seen
             }
             int x = i % w, y = i / w;
-            int best = v.nearest(i);
-            long bestD = v.distance(x, y, best, Long.MAX_VALUE);
-            for (int dy = Math.max(0, y - 1); dy <= Math.min(h - 1, y + 1); dy++) {
-                for (int dx = Math.max(0, x - 1); dx <= Math.min(w - 1, x + 1); dx++) {
-                    int m = v.match[dy * w + dx];
-                    int s = m < 0 ? -1 : v.source(m % w + x - dx, m / w + y - dy);
-                    if (s >= 0 && s != best) {
-                        long d = v.distance(x, y, s, bestD);
-                        if (d < bestD) {
-                            bestD = d;
-                            best = s;
-                        }
-                    }
+            Best best = probe.start(x, y, v.nearest(i));
+            for (int dy = y - 1; dy <= y + 1; dy++) {
+                for (int dx = x - 1; dx <= x + 1; dx++) {
+                    best.considerNeighbour(dx, dy);
                 }
             }
-            best = repeat(v, x, y, best, offsets);
-            best = search(v, x, y, best, v.distance(x, y, best, Long.MAX_VALUE), random);
-            v.match[i] = best;
-            v.rgb[i] = v.rgb[best];
+            repeat(best, offsets);
+            search(best, random);
+            v.match[i] = best.source;
+            v.rgb[i] = v.rgb[best.source];
             v.filled[i] = true;
             for (int dy = Math.max(0, y - r); dy <= Math.min(h - 1, y + r); dy++) {
                 for (int dx = Math.max(0, x - r); dx <= Math.min(w - 1, x + r); dx++) {
@@ -176,45 +209,33 @@ final class PatchFill {
         bucket[k][size[k]++] = i;
     }
 
-    /** The best of the match so far and, per offset, the nearest known pixel a whole number of it away. */
-    private static int repeat(PatchLevel v, int x, int y, int best, int[] offsets) {
-        long bestD = v.distance(x, y, best, Long.MAX_VALUE);
-        for (int k = 0; k < offsets.length && bestD > 0; k += 2) {
+    /** Considers, per offset, the nearest known pixel a whole number of it away. */
+    private static void repeat(Best best, int[] offsets) {
+        PatchLevel v = best.v;
+        for (int k = 0; k < offsets.length && best.d > 0; k += 2) {
             for (int m = 1; m <= 8; m++) {
-                int sx = x + m * offsets[k], sy = y + m * offsets[k + 1];
+                int sx = best.x + m * offsets[k], sy = best.y + m * offsets[k + 1];
                 if (sx < 0 || sy < 0 || sx >= v.w || sy >= v.h) {
                     break;
                 }
                 int s = v.source(sx, sy);
                 if (s >= 0) {
-                    long d = s == best ? bestD : v.distance(x, y, s, bestD);
-                    if (d < bestD) {
-                        bestD = d;
-                        best = s;
-                    }
+                    best.consider(s);
                     break;
                 }
             }
         }
-        return best;
     }
 
-    /** Known pixels at random, at halving distances round the best match so far; the best of them and it. */
-    private static int search(PatchLevel v, int x, int y, int best, long bestD, long[] random) {
-        for (int r = Math.min(SEARCH, Math.max(v.w, v.h)); r >= 1 && bestD > 0; r /= 2) {
+    /** Considers known pixels at random, at halving distances round the best source so far. */
+    private static void search(Best best, long[] random) {
+        PatchLevel v = best.v;
+        for (int r = Math.min(SEARCH, Math.max(v.w, v.h)); r >= 1 && best.d > 0; r /= 2) {
             long z = random[0] = random[0] * 6364136223846793005L + 1442695040888963407L;
-            int sx = best % v.w + (int) ((z >>> 40) % (2 * r + 1)) - r;
-            int sy = best / v.w + (int) (((z >>> 16) & 0xFFFFFF) % (2 * r + 1)) - r;
-            int s = v.source(sx, sy);
-            if (s >= 0 && s != best) {
-                long d = v.distance(x, y, s, bestD);
-                if (d < bestD) {
-                    bestD = d;
-                    best = s;
-                }
-            }
+            int sx = best.source % v.w + (int) ((z >>> 40) % (2 * r + 1)) - r;
+            int sy = best.source / v.w + (int) (((z >>> 16) & 0xFFFFFF) % (2 * r + 1)) - r;
+            best.consider(v.source(sx, sy));
         }
-        return best;
     }
 
     /** The coarser level's matches as the finer one's start: the same offset, doubled. */
@@ -245,8 +266,9 @@ final class PatchFill {
     /** PatchMatch scans over the level's pixels to fill; writes their sources' colours. */
     private static void improve(PatchLevel v, long[] random) {
         copy(v);
-        int w = v.w, h = v.h, n = v.holes.length;
+        int w = v.w, n = v.holes.length;
         int[] match = v.match;
+        Best probe = new Best(v);
         for (int pass = 0; pass < PASSES; pass++) {
             boolean forward = (pass & 1) == 0;
             int back = forward ? -1 : 1;
@@ -255,24 +277,14 @@ final class PatchFill {
                 if (match[i] < 0) {
                     continue;
                 }
-                int x = i % w, y = i / w;
-                int best = match[i];
-                long bestD = v.distance(x, y, best, Long.MAX_VALUE);
-                for (int d = 0; d < 2 && bestD > 0; d++) { // the neighbours' sources, shifted by one
-                    int nx = x + (d == 0 ? back : 0), ny = y + (d == 1 ? back : 0);
-                    int m = nx < 0 || ny < 0 || nx >= w || ny >= h ? -1 : match[ny * w + nx];
-                    int s = m < 0 ? -1 : v.source(m % w + x - nx, m / w + y - ny);
-                    if (s >= 0 && s != best) {
-                        long dd = v.distance(x, y, s, bestD);
-                        if (dd < bestD) {
-                            bestD = dd;
-                            best = s;
-                        }
-                    }
+                Best best = probe.start(i % w, i / w, match[i]);
+                if (best.d > 0) { // the neighbours' sources, shifted by one
+                    best.considerNeighbour(best.x + back, best.y);
+                    best.considerNeighbour(best.x, best.y + back);
                 }
-                best = search(v, x, y, best, bestD, random);
-                match[i] = best;
-                v.rgb[i] = v.rgb[best];
+                search(best, random);
+                match[i] = best.source;
+                v.rgb[i] = v.rgb[best.source];
             }
         }
     }

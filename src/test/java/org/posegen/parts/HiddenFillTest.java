@@ -30,26 +30,26 @@ class HiddenFillTest {
         return sum / n;
     }
 
-    @Test
-    void aCheckedShirtContinuesUnderTheArm() {
-        HangingArmFigure f = HangingArmFigure.draw(3);
+    /** The uncovered torso's error with the patch fill in use and with the nearest fill, on figure {@code variant}. */
+    private static double[] errors(int variant) {
+        HangingArmFigure f = HangingArmFigure.draw(variant);
         RiggedCharacter c = PartMapTest.figure(f);
         PartMap map = Parts.map(c);
         int[] argb = argb(c.picture());
-        double patch = uncoveredError(f, map, PartLayers.compute(map, argb));
-        double nearest = uncoveredError(f, map, PartLayers.compute(map, argb, PatchFillTest.NEAREST));
-        assertTrue(patch < 0.3 * nearest, "uncovered torso off by " + patch + " (nearest fill: " + nearest + ")");
+        return new double[]{uncoveredError(f, map, PartLayers.compute(map, argb)),
+            uncoveredError(f, map, PartLayers.compute(map, argb, PatchFillTest.NEAREST))};
+    }
+
+    @Test
+    void aCheckedShirtContinuesUnderTheArm() {
+        double[] e = errors(3);
+        assertTrue(e[0] < 0.3 * e[1], "uncovered torso off by " + e[0] + " (nearest fill: " + e[1] + ")");
     }
 
     @Test
     void stripesUnderTheArmKeepTheirEdgesBetterThanTheNearestFill() {
-        HangingArmFigure f = HangingArmFigure.draw(2);
-        RiggedCharacter c = PartMapTest.figure(f);
-        PartMap map = Parts.map(c);
-        int[] argb = argb(c.picture());
-        double patch = uncoveredError(f, map, PartLayers.compute(map, argb));
-        double nearest = uncoveredError(f, map, PartLayers.compute(map, argb, PatchFillTest.NEAREST));
-        assertTrue(patch < 0.8 * nearest, "uncovered torso off by " + patch + " (nearest fill: " + nearest + ")");
+        double[] e = errors(2);
+        assertTrue(e[0] < 0.8 * e[1], "uncovered torso off by " + e[0] + " (nearest fill: " + e[1] + ")");
     }
 
     @Test
