@@ -9,6 +9,8 @@ package org.posegen.skeleton.fit;
  */
 final class CentreLine {
     private static final double STEP = 0.125;
+    /** The part of the chord's limit over which the move onto the centre line fades out. */
+    private static final double FADE = 0.25;
 
     private CentreLine() {
     }
@@ -16,7 +18,9 @@ final class CentreLine {
     /**
      * The point on the centre line nearest {@code p} across the limb running along (dx, dy), or
      * {@code p} itself when either chord end is farther than {@code maxHalf} cells (the chord then
-     * leaves the limb: into the body, a hand or a foot).
+     * leaves the limb: into the body, a hand or a foot). Between, the move fades out over the last
+     * quarter of {@code maxHalf}, so a chord end crossing that limit moves the point a little, not
+     * by a jump.
      */
     static double[] snap(WorkMask m, double[] p, double dx, double dy, double maxHalf) {
         double len = Math.hypot(dx, dy);
@@ -28,7 +32,8 @@ final class CentreLine {
         if (Double.isNaN(a) || Double.isNaN(b)) {
             return p;
         }
-        double shift = (a - b) / 2;
+        double t = Placement.clamp((maxHalf - Math.max(a, b)) / (FADE * maxHalf));
+        double shift = t * t * (3 - 2 * t) * (a - b) / 2;
         return new double[]{p[0] + shift * nx, p[1] + shift * ny};
     }
 

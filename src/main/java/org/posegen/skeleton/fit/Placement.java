@@ -8,8 +8,9 @@ import java.util.List;
  * where the two leg paths part is the pelvis region, where an arm path leaves them the shoulder
  * region. The torso is what remains of the silhouette after an opening (erosion then dilation by
  * a disc wider than any limb but narrower than the torso): each limb joins the body where its path
- * leaves that torso, and its root joint sits one limb half width back inside. Along each limb the
- * widths find the wrist (the narrowest point before a hand that widens again) and the path's shape
+ * leaves that torso, and its root joint sits one limb half width back inside ({@link Roots}). Along
+ * each limb the half widths between cells ({@link Trace#width}) find the wrist (the narrowest point
+ * before a hand that widens again) and the path's shape
  * finds the ankle, elbow and knee (the bend); on a straight limb they go where a person's
  * proportions put them, with a lower confidence ({@link Head} places the chin and the top of the
  * head). Limb joints then move across onto the limb's centre line ({@link CentreLine}). Limbs the
@@ -136,8 +137,7 @@ final class Placement {
         double rOpen = Math.min(0.85 * rTorso, Math.max(0.6 * rTorso, 1.3 * rMax));
         boolean[] torso = BodyShape.torso(m, inside, rOpen, spine.cells[torsoIdx]);
         int[] rootJoint = {4, 8, 12, 16};
-        double[][] roots = new double[4][];
-        double[] rootArc = new double[4];
+        double[] exit = new double[4];
         boolean[] outsideTorso = new boolean[4];
         for (int i = 0; i < 4; i++) {
             Trace t = limbs[i];
@@ -151,29 +151,16 @@ final class Placement {
                 }
             }
             outsideTorso[i] = last < 0;
-            double exit = last < 0 ? 0 : t.s[last];
-            rootArc[i] = Math.max(0, exit - rLimb[i]);
-            roots[i] = t.pointAt(rootArc[i]);
+            exit[i] = last < 0 ? 0 : t.s[last];
             double clear = (rTorso - rLimb[i]) / rTorso;
             confidence[rootJoint[i]] = last < 0 ? 0.3 : clamp(0.3 + clear);
-            if (i < 2) {
-                roots[i] = BodyShape.underShoulderTop(m, roots[i], rLimb[i]);
-            }
-            set(rootJoint[i], roots[i]);
         }
         double crotch = BodyShape.crotch(m, lL, lR);
-        for (int i = 2; i < 4 && !Double.isNaN(crotch); i++) {
-            // a hip sits one leg half width above the top of the gap between the legs (trousers or a
-            // skirt wider than the torso can make the torso reach further down)
-            double want = Math.min(roots[i][1], crotch - rLimb[i]);
-            if (want < roots[i][1] || outsideTorso[i]) { // (a leg path that never ran through the torso starts at the crotch's middle)
-                double[] below = BodyShape.pointAtHeight(limbs[i], crotch + rLimb[i]);
-                int k = limbs[i].indexAt(rootArc[i]);
-                while (k > 0 && limbs[i].y[k] > want) {
-                    k--;
-                }
-                rootArc[i] = limbs[i].s[k];
-                roots[i] = new double[]{BodyShape.runMiddle(m, below), want}; // over the middle of the leg
+        Roots placed = new Roots(m, limbs, exit, outsideTorso, rLimb, crotch);
+        double[][] roots = placed.at;
+        double[] rootArc = placed.arc;
+        for (int i = 0; i < 4; i++) {
+            if (roots[i] != null) {
                 set(rootJoint[i], roots[i]);
             }
         }
@@ -310,38 +297,38 @@ final class Placement {
         double a = sT - 0.45 * len, b = sT - 0.03 * height;
         int ia = t.indexAt(a), ib = Math.max(ia, t.indexAt(b)), widest = ia;
         for (int i = ia; i < t.size(); i++) {
-            widest = t.r[i] > t.r[widest] ? i : widest;
+            widest = t.width(i) > t.width(widest) ? i : widest;
         }
         ib = Math.min(ib, widest); // not past the hand's widest point, into its tapering tip
         double rMin = Double.MAX_VALUE;
         for (int i = ia; i <= ib; i++) {
-            rMin = Math.min(rMin, t.r[i]);
+            rMin = Math.min(rMin, t.width(i));
         }
         int iw = ia; // the narrowest point nearest the hand (a forearm of even width narrows nowhere in particular)
         for (int i = ia; i <= ib; i++) {
-            if (t.r[i] <= rMin * 1.08 + 0.3) {
+            if (t.width(i) <= rMin * 1.08 + 0.3) {
                 iw = i;
             }
         }
         double after = 0;
         for (int i = iw; i < t.size(); i++) {
-            after = Math.max(after, t.r[i]);
+            after = Math.max(after, t.width(i));
         }
         // a hand widening by 25% shows the wrist; around that, the narrowing and the proportion are
         // blended, so that a sub-cell change of the outline moves the wrist a little, not by a jump
-        double shown = iw > ia && iw < ib ? evidence(after / Math.max(1e-9, t.r[iw]), 1.25, 0.1) : 0;
+        double shown = iw > ia && iw < ib ? evidence(after / Math.max(1e-9, t.width(iw)), 1.25, 0.1) : 0;
         // the narrow cells nearest the hand, weighted (a cell fades in and out of the narrow ones
         // and of the last ones, so the point moves smoothly with the outline)
         double tol = rMin * 0.08 + 0.3, sum = 0, weight = 0;
         for (int i = ia; i <= ib; i++) {
-            double narrow = clamp(1.5 - (t.r[i] - rMin) / tol);
+            double narrow = clamp(1.5 - (t.width(i) - rMin) / tol);
             double wt = narrow * Math.exp(t.s[i] - t.s[iw]);
             sum += wt * t.s[i];
             weight += wt;
         }
         double narrowArc = weight > 0 ? sum / weight : t.s[iw];
         double sW = shown * narrowArc + (1 - shown) * (sT - 0.07 * height);
-        confidence[j + 2] = shown * clamp(0.5 + (after / t.r[iw] - 1.25)) + (1 - shown) * 0.4;
+        confidence[j + 2] = shown * clamp(0.5 + (after / t.width(iw) - 1.25)) + (1 - shown) * 0.4;
         set(j + 2, t.pointAt(sW));
         set(j + 3, Tips.farthestFrom(m, height, t.pointAt(sW), t, sT));
         placeMiddle(t, s0, sW, 0.52, j + 1);

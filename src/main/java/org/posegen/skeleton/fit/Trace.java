@@ -12,9 +12,13 @@ final class Trace {
     final double[] x, y, r, s;
     /** How surely each point lies on a limb's centre line, 0..1: 1 where its chord across the path is a limb's, 0 at a junction. */
     final double[] onLine;
+    private final WorkMask m;
+    /** {@link #width(int)}, measured when first asked for (NaN until then). */
+    private final double[] widths;
 
     Trace(int[] cells, WorkMask m, float[] inside) {
         this.cells = cells;
+        this.m = m;
         int n = cells.length;
         double[] rx = new double[n], ry = new double[n];
         r = new double[n];
@@ -31,6 +35,22 @@ final class Trace {
         for (int i = 1; i < n; i++) {
             s[i] = s[i - 1] + Math.hypot(x[i] - x[i - 1], y[i] - y[i - 1]);
         }
+        widths = new double[n];
+        java.util.Arrays.fill(widths, Double.NaN);
+    }
+
+    /**
+     * The half width at point {@code i} between cells: its distance to the outline, the nearest
+     * crossing of many rays, counted as {@link #r} counts (half a cell beyond the outline). Unlike
+     * {@link #r}, which steps by whole cells as the outline moves, it moves smoothly with the
+     * outline, so it is what places joints; the decisions about the body's shape compare {@link #r}.
+     */
+    double width(int i) {
+        if (Double.isNaN(widths[i])) {
+            double[] p = {x[i], y[i]};
+            widths[i] = CentreLine.coverage(m, p[0], p[1]) < 0.5 ? r[i] : nearestOutline(m, p, r[i] + 2, r[i]);
+        }
+        return widths[i];
     }
 
     /**

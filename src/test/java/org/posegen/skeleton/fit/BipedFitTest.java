@@ -228,14 +228,14 @@ class BipedFitTest {
     }
 
     /**
-     * Every picture drawn at twice its size (bilinear) gives twice the joints within 2 px, but two
-     * (measured: the kid's left shoulder 3.4 px, the small picture's wrists 2.2 px; asserted within
-     * 5 px): a shoulder sits one arm half width inside where the arm's path leaves the opened torso,
-     * a region of whole cells, and the wrist where the cells' own widths narrow.
+     * Every picture drawn at twice its size (bilinear) gives twice the joints within 2 px, but one
+     * (measured: the kid's left shoulder 3.4 px; asserted within 5 px): a shoulder sits one arm half
+     * width inside where the arm's path leaves the opened torso, a region of whole cells. (The wrists
+     * are found on the half widths between cells, so the small picture's are within 1 px.)
      */
     @Test
     void twiceTheScaleGivesTwiceTheJointsWithinTwoPixels() {
-        List<String> withinFive = List.of("kid (clip art)", "small picture, arms 20");
+        List<String> withinFive = List.of("kid (clip art)");
         for (int i = 0; i < cases.size(); i++) {
             BufferedImage p = cases.get(i).picture();
             BufferedImage big = blank(2 * p.getWidth(), 2 * p.getHeight());
