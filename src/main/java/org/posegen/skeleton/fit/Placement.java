@@ -125,19 +125,22 @@ final class Placement {
         Trace lL = new Trace(java.util.Arrays.copyOfRange(legL, Math.max(0, jp - 1), legL.length), m, inside);
         Trace lR = new Trace(java.util.Arrays.copyOfRange(legR, Math.max(0, jp - 1), legR.length), m, inside);
         Trace[] limbs = {aL, aR, lL, lR};
-        double[] rLimb = new double[4];
-        double rMax = 0;
+        double[] rLimb = new double[4], wLimb = new double[4]; // the cells' own half widths, and between cells
+        double rMax = 0, wMax = 0;
         for (int i = 0; i < 4; i++) {
             Trace t = limbs[i];
             if (t != null) {
                 rLimb[i] = t.medianWidth(0.35 * t.length(), 0.75 * t.length());
+                wLimb[i] = t.medianSubWidth(0.35 * t.length(), 0.75 * t.length());
                 rMax = Math.max(rMax, rLimb[i]);
+                wMax = Math.max(wMax, wLimb[i]);
             }
         }
         double rOpen = Math.min(0.85 * rTorso, Math.max(0.6 * rTorso, 1.3 * rMax));
+        double wTorso = spine.width(torsoIdx), wOpen = Math.min(0.85 * wTorso, Math.max(0.6 * wTorso, 1.3 * wMax));
         boolean[] torso = BodyShape.torso(m, inside, rOpen, spine.cells[torsoIdx]);
         int[] rootJoint = {4, 8, 12, 16};
-        double[] exit = new double[4];
+        double[] cellExit = new double[4], exit = new double[4];
         boolean[] outsideTorso = new boolean[4];
         for (int i = 0; i < 4; i++) {
             Trace t = limbs[i];
@@ -151,20 +154,22 @@ final class Placement {
                 }
             }
             outsideTorso[i] = last < 0;
-            exit[i] = last < 0 ? 0 : t.s[last];
+            cellExit[i] = last < 0 ? 0 : t.s[last];
+            exit[i] = last < 0 ? 0 : TorsoExit.arc(m, inside, torso, wOpen, t, last);
             double clear = (rTorso - rLimb[i]) / rTorso;
             confidence[rootJoint[i]] = last < 0 ? 0.3 : clamp(0.3 + clear);
         }
         double crotch = BodyShape.crotch(m, lL, lR);
-        Roots placed = new Roots(m, limbs, exit, outsideTorso, rLimb, crotch);
-        double[][] roots = placed.at;
-        double[] rootArc = placed.arc;
+        // the decisions about cuts see the whole-cell exits, the joints are placed at those between cells
+        Roots cell = new Roots(m, limbs, cellExit, outsideTorso, rLimb, crotch), sub = new Roots(m, limbs, exit, outsideTorso, wLimb, crotch);
+        double[][] roots = sub.at;
+        double[] rootArc = sub.arc;
         for (int i = 0; i < 4; i++) {
             if (roots[i] != null) {
                 set(rootJoint[i], roots[i]);
             }
         }
-        cutTouchingLimbs(limbs, roots, rootArc, rLimb, rTorso, spine, crotch);
+        cutTouchingLimbs(limbs, cell.at, cell.arc, rLimb, rTorso, spine, crotch);
         for (int side = 0; side < 2; side++) {
             loopArm[side] = BodyShape.nearLoopCut(m, limbs[side], plan.loops);
             if (loopArm[side]) {

@@ -93,7 +93,7 @@ final class Trace {
      * {@code fallback} when no direction reaches the outline within {@code max} (the cell's own
      * distance bounds it, so that is all that needs searching).
      */
-    private static double nearestOutline(WorkMask m, double[] p, double max, double fallback) {
+    static double nearestOutline(WorkMask m, double[] p, double max, double fallback) {
         double best = Double.POSITIVE_INFINITY;
         for (int k = 0; k < RAYS; k++) {
             double e = CentreLine.edge(m, p, COS[k], SIN[k], Math.min(max, best));
@@ -171,6 +171,17 @@ final class Trace {
     double medianWidth(double a, double b) {
         int i0 = indexAt(a), i1 = Math.max(i0, indexAt(b));
         double[] v = java.util.Arrays.copyOfRange(r, i0, i1 + 1);
+        java.util.Arrays.sort(v);
+        return v[v.length / 2];
+    }
+
+    /** The median of {@link #width(int)} over the arc range [a, b]: a limb's half width between cells. */
+    double medianSubWidth(double a, double b) {
+        int i0 = indexAt(a), i1 = Math.max(i0, indexAt(b));
+        double[] v = new double[i1 - i0 + 1];
+        for (int i = i0; i <= i1; i++) {
+            v[i - i0] = width(i);
+        }
         java.util.Arrays.sort(v);
         return v[v.length / 2];
     }

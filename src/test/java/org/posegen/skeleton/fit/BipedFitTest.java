@@ -228,14 +228,12 @@ class BipedFitTest {
     }
 
     /**
-     * Every picture drawn at twice its size (bilinear) gives twice the joints within 2 px, but one
-     * (measured: the kid's left shoulder 3.4 px; asserted within 5 px): a shoulder sits one arm half
-     * width inside where the arm's path leaves the opened torso, a region of whole cells. (The wrists
-     * are found on the half widths between cells, so the small picture's are within 1 px.)
+     * Every picture drawn at twice its size (bilinear) gives twice the joints within 2 px: the
+     * joints are placed from measures between cells (the torso's exit, the half widths), so a cell
+     * of the mask that flips in the resampled outline moves them by part of a cell, not a whole one.
      */
     @Test
     void twiceTheScaleGivesTwiceTheJointsWithinTwoPixels() {
-        List<String> withinFive = List.of("kid (clip art)");
         for (int i = 0; i < cases.size(); i++) {
             BufferedImage p = cases.get(i).picture();
             BufferedImage big = blank(2 * p.getWidth(), 2 * p.getHeight());
@@ -244,10 +242,9 @@ class BipedFitTest {
             g.drawImage(p, 0, 0, big.getWidth(), big.getHeight(), null);
             g.dispose();
             double[] a = Biped.joints(fits[i].rig()), b = Biped.joints(BipedFit.fit(big).rig());
-            double tolerance = withinFive.contains(cases.get(i).name()) ? 5 : 2;
             for (int j = 0; j < Biped.JOINT_COUNT; j++) {
                 double d = Math.hypot(b[2 * j] - 2 * a[2 * j], b[2 * j + 1] - 2 * a[2 * j + 1]);
-                assertTrue(d <= tolerance, cases.get(i).name() + " at 2x: " + Biped.JOINTS.get(j) + " off by " + d + " px");
+                assertTrue(d <= 2, cases.get(i).name() + " at 2x: " + Biped.JOINTS.get(j) + " off by " + d + " px");
             }
         }
     }
