@@ -62,7 +62,9 @@ public final class PartMapper {
         }
         LimbReach reach = LimbReach.of(g, groups, radius);
         boolean[] torsoSeed = new boolean[g.opaque.length];
-        short[] cellLabel = grow(g, edge, groups, (float) edgeCost, reach, TorsoCore.of(g, groups, reach), torsoSeed);
+        TorsoCore core = TorsoCore.of(g, groups, reach);
+        short[] cellLabel = grow(g, edge, groups, (float) edgeCost, reach, core, torsoSeed);
+        JointCut.apply(g, cellLabel, groups, radius, reach, core.cells());
         double[] box = groups.rig().bounds();
         int inkCells = (int) Math.ceil(Math.hypot(box[2] - box[0], box[3] - box[1]) / INK_FRACTION / g.factor);
         giveOutlinesToTheFront(g, edge, cellLabel, groups, inkCells, radius);

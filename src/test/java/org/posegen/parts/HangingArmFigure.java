@@ -118,6 +118,14 @@ final class HangingArmFigure {
         boolean[] armR = mask(armWithOutline, w, h);
 
         double sy = ty0 + 12;
+        SkeletonData rig = rig(cx, ty0, ty1, ax, sy);
+        HangingArmFigure fig = new HangingArmFigure(img, rig, torso, armR, axR, sy, shirtC.getRGB());
+        fig.torsoAlone = alone;
+        return fig;
+    }
+
+    /** A biped rig over a figure: spine from (cx, ty1 - 10) up to (cx, ty0 + 6), arms hanging from (ax[s], sy), legs under the torso. */
+    static SkeletonData rig(double cx, double ty0, double ty1, double[] ax, double sy) {
         List<BoneSpec> b = new ArrayList<>();
         b.add(bone("spine", null, cx, ty1 - 10, cx, ty0 + 6));
         b.add(bone("neck", "spine", cx, ty0 + 6, cx, 84));
@@ -138,7 +146,11 @@ final class HangingArmFigure {
             b.add(bone("lower_leg_" + k, "upper_leg_" + k, lx, ty1 + 58, lx, ty1 + 108));
             b.add(bone("foot_" + k, "lower_leg_" + k, lx, ty1 + 108, lx, ty1 + 112));
         }
-        // draw orders like the default rig: legs behind the torso, arms in front
+        return SkeletonData.of("hanging", ordered(b));
+    }
+
+    /** The bones with draw orders like the default rig's: legs behind the torso, arms in front. */
+    static List<BoneSpec> ordered(List<BoneSpec> b) {
         List<BoneSpec> ordered = new ArrayList<>();
         for (BoneSpec s : b) {
             int order = s.name().contains("arm") || s.name().contains("hand") ? 3
@@ -146,16 +158,14 @@ final class HangingArmFigure {
                     : s.name().equals("head") ? 2 : 1;
             ordered.add(new BoneSpec(s.name(), s.parent(), s.startX(), s.startY(), s.endX(), s.endY(), Double.NaN, order));
         }
-        HangingArmFigure fig = new HangingArmFigure(img, SkeletonData.of("hanging", ordered), torso, armR, axR, sy, shirtC.getRGB());
-        fig.torsoAlone = alone;
-        return fig;
+        return ordered;
     }
 
-    private static BoneSpec bone(String name, String parent, double x0, double y0, double x1, double y1) {
+    static BoneSpec bone(String name, String parent, double x0, double y0, double x1, double y1) {
         return new BoneSpec(name, parent, x0, y0, x1, y1, Double.NaN, null);
     }
 
-    private static void fill(Graphics2D g, Shape s, Color c, Color ink) {
+    static void fill(Graphics2D g, Shape s, Color c, Color ink) {
         g.setColor(c);
         g.fill(s);
         g.setColor(ink);
