@@ -14,7 +14,7 @@ import java.util.List;
  *
  * <p>Where a part continues under another is estimated as the pixels that the picture shows fully
  * opaque, that belong to a part drawn in front of it, and that lie inside the part's convex hull or
- * nearer to the part than to the background (up to two pixels) (a torso under the arm that hangs over its side, under
+ * nearer to the part than to the background (up to two pixels) and within the part's half width of it (a torso under the arm that hangs over its side, under
  * a hand on the hip, under the sleeve over its shoulder), plus a ring two pixels wide
  * into any part in front of it, so the seam between neighbours never shows the background. The
  * hidden pixels keep the picture's alpha, so a part never reaches outside the picture's silhouette,
@@ -215,8 +215,9 @@ public final class PartLayers {
     }
 
     /**
-     * Marks the coverable pixels nearer to part p than to the picture's background: where a part in
-     * front lies over p's side, p is taken to continue under its near half.
+     * Marks the coverable pixels nearer to part p than to the picture's background, and no farther
+     * from p than its half width: where a part in front lies over p's side, p is taken to continue
+     * under its near half.
      */
     private static void nearer(short[] label, int w, int h, short p, int[] box, PartGroups groups, int maxAlpha, int[] argb,
                                int[] toClear, int reachMax, BitSet out) {
@@ -242,17 +243,24 @@ public final class PartLayers {
             return;
         }
         int bw = x1 - x0 + 1, bh = y1 - y0 + 1;
-        boolean[] site = new boolean[bw * bh];
+        boolean[] site = new boolean[bw * bh], other = new boolean[bw * bh];
         for (int y = y0; y <= y1; y++) {
             for (int x = x0; x <= x1; x++) {
                 site[(y - y0) * bw + x - x0] = label[y * w + x] == p;
+                other[(y - y0) * bw + x - x0] = label[y * w + x] != p;
             }
         }
-        int[] toPart = Chamfer.distance(bw, bh, site);
+        int[] toPart = Chamfer.distance(bw, bh, site), inside = Chamfer.distance(bw, bh, other);
+        // p reaches under a part in front at most as far as its own half width: a forearm beside a
+        // hand laid on the coat does not continue under the whole hand, the coat behind both does
+        int halfWidth = 0;
+        for (int j = 0; j < inside.length; j++) {
+            halfWidth = site[j] ? Math.max(halfWidth, inside[j]) : halfWidth;
+        }
         for (int y = y0; y <= y1; y++) {
             for (int x = x0; x <= x1; x++) {
-                int i = y * w + x;
-                if (toPart[(y - y0) * bw + x - x0] <= toClear[i] + 2 * Chamfer.UNIT && coverable(i, p, label, groups, maxAlpha, argb)) {
+                int i = y * w + x, j = (y - y0) * bw + x - x0;
+                if (toPart[j] <= Math.min(toClear[i], halfWidth) + 2 * Chamfer.UNIT && coverable(i, p, label, groups, maxAlpha, argb)) {
                     out.set(i);
                 }
             }
