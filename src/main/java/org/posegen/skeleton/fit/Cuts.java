@@ -28,6 +28,12 @@ final class Cuts {
         final java.util.List<double[]> loopEnds = new java.util.ArrayList<>();
         /** Arms cut free along the body, by side (0 = picture's left), and legs parted by a cut. */
         final boolean[] alongBody = new boolean[2];
+        /** Each side's cut along the body (null when none), apart from {@link #cells}, so that it can be made again shorter. */
+        final boolean[][] along = new boolean[2][];
+        /** Each side's cut along the body: the middle x, the first row and the inset it was made with. */
+        final double[][] alongAt = new double[2][];
+        /** The elbow's row of a forearm found over the body, by side (NaN: none): the cut along the body ends there. */
+        final double[] elbowOver = {Double.NaN, Double.NaN};
         boolean legs;
         int passes;
 
@@ -36,8 +42,27 @@ final class Cuts {
             loops = new boolean[n];
         }
 
+        /** Cuts the arm on {@code side} free along the body of {@code m} down to row {@code y1} (replacing an earlier such cut). */
+        void alongBody(WorkMask m, int side, double xMid, double y0, double y1, double inset) {
+            alongBody[side] = true;
+            along[side] = new boolean[cells.length];
+            alongAt[side] = new double[]{xMid, y0, inset};
+            Cuts.alongBody(m, along[side], 2 * side - 1, xMid, y0, y1, inset);
+        }
+
+        /** Every cell cut: the loops', the legs' and the arms' along the body. */
+        boolean[] all() {
+            boolean[] a = cells.clone();
+            for (boolean[] side : along) {
+                for (int i = 0; side != null && i < a.length; i++) {
+                    a[i] |= side[i];
+                }
+            }
+            return a;
+        }
+
         boolean any() {
-            for (boolean c : cells) {
+            for (boolean c : all()) {
                 if (c) {
                     return true;
                 }

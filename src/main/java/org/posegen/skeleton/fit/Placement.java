@@ -71,7 +71,7 @@ final class Placement {
             Cuts.loops(m0, top, height, plan);
         }
         for (int pass = 0; ; pass++) {
-            WorkMask m = plan.any() ? m0.cut(plan.cells) : m0;
+            WorkMask m = plan.any() ? m0.cut(plan.all()) : m0;
             float[] inside = DistanceTransform.inside(m.in, m.w, m.h);
             Geodesics g = new Geodesics(m, inside);
             try {
@@ -164,6 +164,10 @@ final class Placement {
         Roots cell = new Roots(m, limbs, cellExit, outsideTorso, rLimb, crotch), sub = new Roots(m, limbs, exit, outsideTorso, wLimb, crotch);
         double[][] roots = sub.at;
         double[] rootArc = sub.arc;
+        for (int i = 0; i < 2; i++) { // an arm cut free along the body: its shoulder an arm half width inside the outline
+            double edge = plan.alongBody[i] && roots[i] != null ? Cuts.outermost(m, (int) roots[i][1], 2 * i - 1, spine.x[0]) : Double.NaN;
+            roots[i] = Double.isNaN(edge) ? roots[i] : new double[]{edge - (2 * i - 1) * rLimb[i], roots[i][1]};
+        }
         for (int i = 0; i < 4; i++) {
             if (roots[i] != null) {
                 set(rootJoint[i], roots[i]);
@@ -226,7 +230,7 @@ final class Placement {
         boolean[] bad = new boolean[2];
         for (int i = 0; i < 2; i++) {
             String w = limbs[i] == null ? "no recognisable biped: no arm found on the picture's " + (i == 0 ? "left" : "right")
-                    + " of the head" : notALimb(i, limbs[i], rootArc[i], rLimb[i], rTorso);
+                    + " of the head" : Double.isNaN(plan.elbowOver[i]) ? notALimb(i, limbs[i], rootArc[i], rLimb[i], rTorso) : null;
             bad[i] = w != null;
             why = w != null ? w : why;
             if (w == null) {
@@ -242,10 +246,8 @@ final class Placement {
             double xMid = neck == null ? spine.x[0] : neck[0];
             for (int i = 0; i < 2; i++) {
                 if (bad[i]) {
-                    plan.alongBody[i] = true;
                     double hand = HandBump.end(m, 2 * i - 1, xMid, shoulderY, height, rArm); // else an arm's usual length
-                    Cuts.alongBody(m, plan.cells, 2 * i - 1, xMid, shoulderY + 2.5 * rArm,
-                            Double.isNaN(hand) ? shoulderY + ARM * height : hand, 2 * rArm);
+                    plan.alongBody(m, i, xMid, shoulderY + 2.5 * rArm, Double.isNaN(hand) ? shoulderY + ARM * height : hand, 2 * rArm);
                 }
             }
             needCut(spine, why);
@@ -343,6 +345,13 @@ final class Placement {
     /** An arm cut free along the body whose forearm the drawing's lines show over the body ({@link ArmOverBody}). */
     private void overBody(Trace t, double s0, double r, int j, int inward) {
         ArmOverBody.Found f = ArmOverBody.find(drawn, ink, t, s0, r, height, inward); // the cut along the body crosses the forearm
+        int side = (j - 4) / 4;
+        double[] at = plan.alongAt[side];
+        if (f != null && Double.isNaN(plan.elbowOver[side]) && mayCut && t.y[t.size() - 1] > f.elbow()[1] + 2 * r) {
+            plan.elbowOver[side] = f.elbow()[1]; // the strip below the elbow is no arm: cut along the body to the elbow only
+            plan.alongBody(drawn, side, at[0], at[1], f.elbow()[1] + r, at[2]);
+            throw new Cuts.Needed("the forearm lies over the body");
+        }
         if (f != null) {
             set(j + 1, f.elbow());
             set(j + 2, f.wrist());

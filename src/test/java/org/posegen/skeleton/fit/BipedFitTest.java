@@ -35,12 +35,12 @@ class BipedFitTest {
     }
 
     /**
-     * Mean <= 2.5 % and largest <= 8 % of the height on every picture but one: the doctor (measured:
-     * mean 2.78 %, largest 8.24 %, her right hip). Her left forearm and hand, which lie over her coat,
-     * are found from the drawing's lines (within 12 px); what is left is her hips and knees under the
-     * coat and the skirt: the legs are parted by a cut from the skirt's hem up to where hips usually
-     * are, while her hips, at the coat's hem, lie 0.39 of her height below the shoulders (0.23 to
-     * 0.35 on every other picture), 47-57 px lower. On every picture, that one included, a joint
+     * Mean <= 2.5 % and largest <= 8 % of the height on every picture but one: the doctor, whose
+     * mean misses (measured: mean 2.77 %, largest 7.35 %, her right hip). Her left forearm and hand,
+     * which lie over her coat, are found from the drawing's lines; what is left is her hips and knees
+     * under the coat and the skirt: the legs are parted by a cut from the skirt's hem up to where hips
+     * usually are, while her hips, at the coat's hem, lie 0.39 of her height below the shoulders (0.23
+     * to 0.35 on every other picture), about 50 px lower. On every picture, that one included, a joint
      * more than 8 % off must be one the fit says it is unsure of.
      */
     @Test
@@ -209,7 +209,7 @@ class BipedFitTest {
 
     @Test
     void aMirroredPictureGivesTheMirroredRigWithinOnePixel() {
-        for (int i : new int[]{0, 1, 4, 5, 12}) {
+        for (int i : new int[]{0, 1, 3, 4, 5, 12, 15}) {
             BufferedImage p = cases.get(i).picture();
             int w = p.getWidth();
             BufferedImage m = blank(w, p.getHeight());

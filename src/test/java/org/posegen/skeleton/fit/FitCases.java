@@ -147,6 +147,14 @@ final class FitCases {
         sides.outline = 1.5;
         sides.shirt = new Color(200, 170, 40);
         r.add(sides);
+        SyntheticFigure across = new SyntheticFigure("left forearm drawn across the body, outlined", 460, 700, 640);
+        across.leftArmOver = true;
+        across.armDown = 35;
+        across.legSpread = 6;
+        across.outline = 2.5;
+        across.shirt = new Color(235, 235, 225);
+        across.centreX = 240;
+        r.add(across);
         return r;
     }
 }

@@ -4,7 +4,6 @@ import java.awt.BasicStroke;
 import java.awt.Color;
 import java.awt.Graphics2D;
 import java.awt.RenderingHints;
-import java.awt.Shape;
 import java.awt.geom.Ellipse2D;
 import java.awt.geom.Line2D;
 import java.awt.geom.Path2D;
@@ -31,6 +30,13 @@ public final class SyntheticFigure {
     // pose
     double armDown = 0, elbowBend = 0, legSpread = 4, kneeBend = 0;
     boolean feetFront;
+    /**
+     * The left arm (the picture's left) drawn over the torso, with its own outline, instead of under
+     * it, posed by its own angles: {@code leftArmDown} below horizontal, the forearm turned in by
+     * {@code overBend} more.
+     */
+    boolean leftArmOver;
+    double leftArmDown = 85, overBend = 70;
     // look
     double outline = 0;
     Color outlineColour = new Color(40, 30, 30), skin = new Color(240, 200, 160), shirt = new Color(200, 60, 60),
@@ -69,7 +75,7 @@ public final class SyntheticFigure {
         Graphics2D g = img.createGraphics();
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
         g.setRenderingHint(RenderingHints.KEY_STROKE_CONTROL, RenderingHints.VALUE_STROKE_PURE);
-        Shape[][] parts = new Shape[2][];
+        double[][] over = new double[4][]; // the left arm's shoulder, elbow, wrist and hand, drawn last
         for (int pass = 0; pass < 2; pass++) {
             double grow = pass == 0 ? ow : 0;
             for (int side = -1; side <= 1; side += 2) {
@@ -97,9 +103,10 @@ public final class SyntheticFigure {
                 stroke(g, pass == 0 ? outlineColour : trousers, 2 * (rl + grow), hip, knee, ankle);
                 stroke(g, pass == 0 ? outlineColour : shoes, 2 * (fr + grow), ankle, toe);
                 // arm: armDown degrees below horizontal, outwards
-                double b = Math.toRadians(armDown);
+                boolean across = side < 0 && leftArmOver;
+                double b = Math.toRadians(across ? leftArmDown : armDown);
                 double[] elbow = {sh[0] + side * Math.cos(b) * upperArm * u, sh[1] + Math.sin(b) * upperArm * u};
-                double b2 = b + Math.toRadians(elbowBend);
+                double b2 = b + Math.toRadians(across ? overBend : elbowBend);
                 double[] wrist = {elbow[0] + side * Math.cos(b2) * lowerArm * u, elbow[1] + Math.sin(b2) * lowerArm * u};
                 double hrr = handRadius * u;
                 double hl = hand * u - hrr;
@@ -110,9 +117,11 @@ public final class SyntheticFigure {
                     set(aj + 2, wrist);
                     set(aj + 3, handC[0] + side * Math.cos(b2) * (hrr + ow), handC[1] + Math.sin(b2) * (hrr + ow));
                 }
-                stroke(g, pass == 0 ? outlineColour : shirt, 2 * (ra + grow), sh, elbow);
-                stroke(g, pass == 0 ? outlineColour : skin, 2 * (ra * 0.85 + grow), elbow, wrist);
-                stroke(g, pass == 0 ? outlineColour : skin, 2 * (hrr + grow), wrist, handC);
+                if (across) {
+                    over = new double[][]{sh, elbow, wrist, handC};
+                    continue;
+                }
+                arm(g, pass, grow, ra, hrr, sh, elbow, wrist, handC);
             }
             g.setColor(pass == 0 ? outlineColour : shirt);
             g.fill(new RoundRectangle2D.Double(centreX - tw - grow, torsoTop - grow, 2 * (tw + grow), torsoBottom - torsoTop + 2 * grow,
@@ -122,8 +131,17 @@ public final class SyntheticFigure {
             g.fill(new java.awt.geom.Rectangle2D.Double(centreX - nw - grow, headCy, 2 * (nw + grow), torsoTop - headCy + 1));
             g.fill(new Ellipse2D.Double(centreX - ha - grow, headCy - hr - grow, 2 * (ha + grow), 2 * (hr + grow)));
         }
+        for (int pass = 0; pass < 2 && leftArmOver; pass++) {
+            arm(g, pass, pass == 0 ? ow : 0, ra, handRadius * u, over[0], over[1], over[2], over[3]);
+        }
         g.dispose();
         return img;
+    }
+
+    private void arm(Graphics2D g, int pass, double grow, double ra, double hrr, double[] sh, double[] elbow, double[] wrist, double[] handC) {
+        stroke(g, pass == 0 ? outlineColour : shirt, 2 * (ra + grow), sh, elbow);
+        stroke(g, pass == 0 ? outlineColour : skin, 2 * (ra * 0.85 + grow), elbow, wrist);
+        stroke(g, pass == 0 ? outlineColour : skin, 2 * (hrr + grow), wrist, handC);
     }
 
     private static void stroke(Graphics2D g, Color c, double width, double[]... pts) {
