@@ -90,6 +90,32 @@ public final class BipedFit {
         if (crossing != null) {
             throw new FitException("no recognisable biped: the joints found would make crossed bones (" + crossing + ")");
         }
+        String off = offBody(m, cells);
+        if (off != null) {
+            throw new FitException("no recognisable biped: its " + off + " would lie outside the silhouette (two characters"
+                    + " touching, or a figure that is not a standing person)");
+        }
         return new FitResult(rig, conf, notes);
+    }
+
+    /**
+     * The first of the body's own joints (pelvis, middle of the shoulder line, chin) that lies off the
+     * working mask by more than one cell (two for the chin, which a head drawn apart may leave in
+     * the gap), or null: a fit that puts them in the air matched the biped to something else.
+     */
+    private static String offBody(WorkMask m, double[] cells) {
+        for (int j = 0; j < 3; j++) {
+            int r = j == 2 ? 2 : 1, cx = (int) Math.floor(cells[2 * j]), cy = (int) Math.floor(cells[2 * j + 1]);
+            boolean near = false;
+            for (int y = Math.max(0, cy - r); y <= Math.min(m.h - 1, cy + r) && !near; y++) {
+                for (int x = Math.max(0, cx - r); x <= Math.min(m.w - 1, cx + r) && !near; x++) {
+                    near = m.in[y * m.w + x];
+                }
+            }
+            if (!near) {
+                return Biped.JOINT_LABELS.get(j);
+            }
+        }
+        return null;
     }
 }
