@@ -54,8 +54,8 @@ public final class PictureIO {
                 BufferedImage img = reader.read(0);
                 int count = frames ? reader.getNumImages(true) : 1;
                 if (count > 1) {
-                    throw new InputException(file, "holds " + count + " pictures (an animated " + format.toUpperCase(java.util.Locale.ROOT)
-                            + " or a multi-page file), and Posegen poses one still picture: save the one you want as a PNG");
+                    throw new InputException(file, "holds " + count + (format.equals("gif") ? " pictures (an animated GIF)"
+                            : " pages (a multi-page TIFF)") + ", and Posegen poses one still picture: save the one you want as a PNG");
                 }
                 return toArgb(img);
             } finally {

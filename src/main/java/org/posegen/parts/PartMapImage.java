@@ -4,7 +4,7 @@ import java.awt.image.BufferedImage;
 
 /** The part map as a picture for inspection: one opaque colour per part, transparent elsewhere. */
 public final class PartMapImage {
-    /** Well separated colours, cycled for rigs with more parts. */
+    /** Well separated colours for the first parts; rigs with more parts get spread colours of their own. */
     private static final int[] PALETTE = {
         0xE6194B, 0x3CB44B, 0xFFE119, 0x4363D8, 0xF58231, 0x911EB4, 0x42D4F4, 0xF032E6,
         0xBFEF45, 0xFABED4, 0x469990, 0xDCBEFF, 0x9A6324, 0x800000, 0xAAFFC3, 0x808000, 0x000075, 0xA9A9A9};
@@ -14,7 +14,27 @@ public final class PartMapImage {
 
     /** The colour of part {@code p} (opaque ARGB). */
     public static int colour(int p) {
-        return 0xFF000000 | PALETTE[p % PALETTE.length];
+        if (p < PALETTE.length) {
+            return 0xFF000000 | PALETTE[p];
+        }
+        // a bijection of the 24-bit numbers (an odd multiplier, then an xor-shift): distinct parts get distinct
+        // colours, spread over the colour cube; one equal to a palette colour moves to the next
+        for (int k = p; ; k += 1 << 15) {
+            int x = (k * 0x9E3779) & 0xFFFFFF;
+            x ^= x >>> 12;
+            if (!inPalette(x)) {
+                return 0xFF000000 | x;
+            }
+        }
+    }
+
+    private static boolean inPalette(int rgb) {
+        for (int c : PALETTE) {
+            if (c == rgb) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** How much of a part's colour a tinted pixel takes, 0..1. */

@@ -12,6 +12,6 @@ public record UnsureJoint(String bone, boolean start, double x, double y) {
         if (b < 0) {
             return (start ? "start of " : "end of ") + bone;
         }
-        return Biped.JOINT_LABELS.get(start ? 0 : b + 1);
+        return Biped.JOINT_LABELS.get(start ? Biped.startJoint(b) : b + 1);
     }
 }
