@@ -52,6 +52,10 @@ public final class PictureIO {
                             + MAX_SIDE + " per side and " + (MAX_PIXELS >> 20) + " megapixels)");
                 }
                 BufferedImage img = reader.read(0);
+                if (img.getColorModel().getColorSpace().getType() == java.awt.color.ColorSpace.TYPE_CMYK) {
+                    throw new InputException(file, "is a CMYK picture (printing colours), and Posegen reads RGB pictures: save it"
+                            + " as an RGB PNG or JPEG");
+                }
                 int count = frames ? reader.getNumImages(true) : 1;
                 if (count > 1) {
                     throw new InputException(file, "holds " + count + (format.equals("gif") ? " pictures (an animated GIF)"
@@ -75,15 +79,43 @@ public final class PictureIO {
         }
     }
 
-    /** The picture as TYPE_INT_ARGB (the same object when it already is). */
+    /**
+     * The picture as TYPE_INT_ARGB (the same object when it already is). A grey picture's values are
+     * taken as they are (a PNG's grey is sRGB-encoded; Java's grey colour space is linear, and
+     * converting through it would brighten every grey).
+     */
     public static BufferedImage toArgb(BufferedImage img) {
         if (img.getType() == BufferedImage.TYPE_INT_ARGB) {
             return img;
+        }
+        if (img.getColorModel().getColorSpace().getType() == java.awt.color.ColorSpace.TYPE_GRAY
+                && !(img.getColorModel() instanceof java.awt.image.IndexColorModel) && img.getRaster().getNumBands() <= 2) {
+            return greyToArgb(img);
         }
         BufferedImage out = new BufferedImage(img.getWidth(), img.getHeight(), BufferedImage.TYPE_INT_ARGB);
         Graphics2D g = out.createGraphics();
         g.drawImage(img, 0, 0, null);
         g.dispose();
+        return out;
+    }
+
+    private static BufferedImage greyToArgb(BufferedImage img) {
+        java.awt.image.Raster r = img.getRaster();
+        int w = img.getWidth(), h = img.getHeight(), bands = r.getNumBands();
+        int maxV = (1 << r.getSampleModel().getSampleSize(0)) - 1, maxA = bands > 1 ? (1 << r.getSampleModel().getSampleSize(1)) - 1 : 1;
+        BufferedImage out = new BufferedImage(w, h, BufferedImage.TYPE_INT_ARGB);
+        int[] v = new int[w], a = new int[w], row = new int[w];
+        for (int y = 0; y < h; y++) {
+            r.getSamples(0, y, w, 1, 0, v);
+            if (bands > 1) {
+                r.getSamples(0, y, w, 1, 1, a);
+            }
+            for (int x = 0; x < w; x++) {
+                int g = (int) ((v[x] * 255L + maxV / 2) / maxV), al = bands > 1 ? (int) ((a[x] * 255L + maxA / 2) / maxA) : 255;
+                row[x] = al << 24 | g << 16 | g << 8 | g;
+            }
+            out.setRGB(0, y, w, 1, row, 0, w);
+        }
         return out;
     }
 }

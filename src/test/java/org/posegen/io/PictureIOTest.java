@@ -65,6 +65,43 @@ class PictureIOTest {
         assertEquals(0, img.getRGB(0, 0) >>> 24, "the GIF's transparent colour stays transparent");
     }
 
+    /** Grey PNGs (8 and 16 bits, with and without alpha) keep their grey values: 38 stays 38, not brightened by a linear grey. */
+    @Test
+    void greyPicturesKeepTheirValues() throws IOException {
+        java.awt.color.ColorSpace grey = java.awt.color.ColorSpace.getInstance(java.awt.color.ColorSpace.CS_GRAY);
+        for (int bits : new int[]{8, 16}) {
+            for (boolean alpha : new boolean[]{false, true}) {
+                int type = bits == 8 ? java.awt.image.DataBuffer.TYPE_BYTE : java.awt.image.DataBuffer.TYPE_USHORT;
+                var cm = new java.awt.image.ComponentColorModel(grey, alpha ? new int[]{bits, bits} : new int[]{bits}, alpha, false,
+                        alpha ? java.awt.Transparency.TRANSLUCENT : java.awt.Transparency.OPAQUE, type);
+                var raster = cm.createCompatibleWritableRaster(4, 3);
+                int max = (1 << bits) - 1;
+                raster.setSample(1, 1, 0, 38 * max / 255);
+                if (alpha) {
+                    for (int y = 0; y < 3; y++) {
+                        for (int x = 0; x < 4; x++) {
+                            raster.setSample(x, y, 1, x == 0 ? 0 : max);
+                        }
+                    }
+                }
+                Path f = dir.resolve("grey" + bits + (alpha ? "a" : "") + ".png");
+                ImageIO.write(new BufferedImage(cm, raster, false, null), "png", f.toFile());
+                BufferedImage img = PictureIO.read(f);
+                String what = bits + " bits" + (alpha ? " with alpha" : "");
+                assertEquals(0xFF262626, img.getRGB(1, 1), what);
+                assertEquals(alpha ? 0 : 0xFF, img.getRGB(0, 0) >>> 24, what);
+            }
+        }
+    }
+
+    /** A CMYK JPEG (ImageMagick's) is refused for what it is instead of read with washed-out colours. */
+    @Test
+    void aCmykPictureIsRefusedNamingItsColours() {
+        Path f = Path.of("src/test/resources/pictures/cmyk.jpg");
+        InputException e = assertThrows(InputException.class, () -> PictureIO.read(f));
+        assertTrue(e.getMessage().contains("is a CMYK picture"), e.getMessage());
+    }
+
     @Test
     void truncatedPngIsRefused() throws IOException {
         BufferedImage img = new BufferedImage(64, 64, BufferedImage.TYPE_INT_ARGB);
