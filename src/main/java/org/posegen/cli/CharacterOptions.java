@@ -75,7 +75,23 @@ public final class CharacterOptions {
         } catch (IllegalArgumentException e) {
             throw new ParameterException(command.commandLine(), "--cell: " + e.getMessage());
         }
-        var skeleton = rig == null && image != null ? FitCommand.fit(image, picture).rig() : RigIO.read(rigPath());
+        org.posegen.skeleton.SkeletonData skeleton;
+        if (rig == null && image != null) {
+            org.posegen.skeleton.fit.FitResult fit = FitCommand.fit(image, picture);
+            skeleton = fit.rig();
+            java.util.List<String> unsure = new java.util.ArrayList<>();
+            for (int j = 0; j < org.posegen.skeleton.fit.Biped.JOINT_COUNT; j++) {
+                if (fit.confidence(j) < org.posegen.skeleton.fit.FitResult.UNSURE) {
+                    unsure.add(org.posegen.skeleton.fit.Biped.JOINT_LABELS.get(j));
+                }
+            }
+            if (!unsure.isEmpty()) {
+                command.commandLine().getErr().println("posegen: note: the skeleton fitted to " + image.getFileName() + " may be off at the "
+                        + String.join(", ", unsure) + " (see: posegen fit --image IMG --out RIG.json --report; correct RIG.json, then pass --rig)");
+            }
+        } else {
+            skeleton = RigIO.read(rigPath());
+        }
         if (skeleton.boneCount() > org.posegen.skinning.Weights.MAX_BONES) { // the rig's fault, not the picture's
             throw new org.posegen.io.InputException(rigPath(), "has " + skeleton.boneCount() + " bones; skinning binds at most "
                     + org.posegen.skinning.Weights.MAX_BONES);

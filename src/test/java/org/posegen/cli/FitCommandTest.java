@@ -93,6 +93,28 @@ class FitCommandTest {
         assertTrue(Double.parseDouble(best[hand]) == 1 || Double.parseDouble(best[fore]) == 1, String.join(",", best));
     }
 
+    /** The automatic fit behind --image says which joints it is unsure of (the user cannot see them on the command line). */
+    @Test
+    void theAutomaticFitNamesTheJointsItIsUnsureOf() throws IOException {
+        Path pic = Files.copy(Path.of("src/test/resources/fit/police.png"), dir.resolve("police.png")), csv = dir.resolve("w.csv");
+        org.posegen.skeleton.fit.FitResult fit = org.posegen.skeleton.fit.BipedFit.fit(org.posegen.io.PictureIO.read(pic));
+        CliFixture cli = new CliFixture(dir).run("weights", "--image", pic.toString(), "--skinning", "binary", "--out", csv.toString());
+        assertEquals(0, cli.exit, cli.err);
+        int unsure = 0;
+        for (int j = 0; j < Biped.JOINT_COUNT; j++) {
+            if (fit.confidence(j) < org.posegen.skeleton.fit.FitResult.UNSURE) {
+                unsure++;
+                assertTrue(cli.err.contains(Biped.JOINT_LABELS.get(j)), Biped.JOINT_LABELS.get(j) + ": " + cli.err);
+            }
+        }
+        assertTrue(unsure > 0, "the police officer's fit is unsure of some joints");
+        assertTrue(cli.err.startsWith("posegen: note: the skeleton fitted to police.png may be off at the "), cli.err);
+        CliFixture rigged = new CliFixture(dir);
+        rigged.run("weights", "--image", rigged.picture.toString(), "--rig", rigged.rig.toString(), "--out", csv.toString());
+        assertEquals(0, rigged.exit, rigged.err);
+        assertFalse(rigged.err.contains("may be off"), "a rig given with --rig is not fitted, so nothing is said: " + rigged.err);
+    }
+
     @Test
     void benchFitTimesTheDefaultCharacterAndA2048Picture() {
         CliFixture cli = new CliFixture(dir).run("bench", "fit", "--runs", "1", "--warmup", "0");
