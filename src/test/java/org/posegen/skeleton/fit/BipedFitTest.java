@@ -235,17 +235,37 @@ class BipedFitTest {
     @Test
     void twiceTheScaleGivesTwiceTheJointsWithinTwoPixels() {
         for (int i = 0; i < cases.size(); i++) {
-            BufferedImage p = cases.get(i).picture();
-            BufferedImage big = blank(2 * p.getWidth(), 2 * p.getHeight());
-            Graphics2D g = big.createGraphics();
-            g.setRenderingHint(RenderingHints.KEY_INTERPOLATION, RenderingHints.VALUE_INTERPOLATION_BILINEAR);
-            g.drawImage(p, 0, 0, big.getWidth(), big.getHeight(), null);
-            g.dispose();
-            double[] a = Biped.joints(fits[i].rig()), b = Biped.joints(BipedFit.fit(big).rig());
-            for (int j = 0; j < Biped.JOINT_COUNT; j++) {
-                double d = Math.hypot(b[2 * j] - 2 * a[2 * j], b[2 * j + 1] - 2 * a[2 * j + 1]);
-                assertTrue(d <= 2, cases.get(i).name() + " at 2x: " + Biped.JOINTS.get(j) + " off by " + d + " px");
-            }
+            assertTwiceTheJointsAtTwiceTheSize(cases.get(i).name(), cases.get(i).picture(), fits[i]);
+        }
+    }
+
+    /**
+     * Regressions at twice the size on figures drawn a little larger, smaller or shifted: an ankle
+     * whose move onto the shin's centre line switched off when the chord's far end crossed its limit
+     * by a fraction of a cell (15.6 px at 2x), and hips that switched between the leg path's point and
+     * the leg's middle below the crotch as the torso's exit crossed the crotch's height (8.0 and 8.8 px).
+     */
+    @Test
+    void scaledAndShiftedFiguresGiveTwiceTheJointsAtTwiceTheSize() {
+        List<SyntheticFigure> all = FitCases.synthetic();
+        Object[][] variants = {{"arms raised 45", 1.25, 0.37}, {"small picture", 1.0, 0.37}, {"small picture", 1.25, 0.0}};
+        for (Object[] v : variants) {
+            SyntheticFigure f = all.stream().filter(s -> s.name.startsWith((String) v[0])).findFirst().orElseThrow();
+            BufferedImage p = FitCases.redrawn(f, (Double) v[1], (Double) v[2]);
+            assertTwiceTheJointsAtTwiceTheSize(f.name + " x" + v[1] + " +" + v[2], p, BipedFit.fit(p));
+        }
+    }
+
+    private static void assertTwiceTheJointsAtTwiceTheSize(String name, BufferedImage p, FitResult fit) {
+        BufferedImage big = blank(2 * p.getWidth(), 2 * p.getHeight());
+        Graphics2D g = big.createGraphics();
+        g.setRenderingHint(RenderingHints.KEY_INTERPOLATION, RenderingHints.VALUE_INTERPOLATION_BILINEAR);
+        g.drawImage(p, 0, 0, big.getWidth(), big.getHeight(), null);
+        g.dispose();
+        double[] a = Biped.joints(fit.rig()), b = Biped.joints(BipedFit.fit(big).rig());
+        for (int j = 0; j < Biped.JOINT_COUNT; j++) {
+            double d = Math.hypot(b[2 * j] - 2 * a[2 * j], b[2 * j + 1] - 2 * a[2 * j + 1]);
+            assertTrue(d <= 2, name + " at 2x: " + Biped.JOINTS.get(j) + " off by " + d + " px");
         }
     }
 

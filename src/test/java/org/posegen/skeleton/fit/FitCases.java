@@ -68,6 +68,17 @@ final class FitCases {
         return Biped.joints(SkeletonEdits.placeOver(rig, from, PictureBounds.opaqueBox(picture)));
     }
 
+    /** Figure {@code f} drawn again at {@code scale} times its size (picture and figure), shifted right and down by {@code shift} px. */
+    static BufferedImage redrawn(SyntheticFigure f, double scale, double shift) {
+        double top = f.top, centre = f.centreX;
+        f.width = (int) Math.round(f.width * scale);
+        f.height = (int) Math.round(f.height * scale);
+        f.figureHeight *= scale;
+        f.top = top * scale + shift;
+        f.centreX = centre * scale + shift;
+        return f.draw();
+    }
+
     static List<SyntheticFigure> synthetic() {
         List<SyntheticFigure> r = new ArrayList<>();
         SyntheticFigure t = new SyntheticFigure("T-pose, square, no outline", 600, 600, 520);
