@@ -34,7 +34,7 @@ public final class PictureIO {
             }
             Iterator<ImageReader> readers = ImageIO.getImageReaders(in);
             if (!readers.hasNext()) {
-                throw new InputException(file, "is not a picture Posegen can read (PNG or JPEG expected)");
+                throw new InputException(file, "is not a picture Posegen can read (PNG, JPEG, GIF, BMP or TIFF expected)");
             }
             ImageReader reader = readers.next();
             try {
