@@ -22,7 +22,7 @@ public final class CharacterOptions {
     @Spec(Spec.Target.MIXEE)
     CommandSpec command;
 
-    @Option(names = "--image", paramLabel = "IMG", description = "Character picture (PNG or JPEG). Default: the default character.")
+    @Option(names = "--image", paramLabel = "IMG", description = "Character picture (PNG, JPEG, GIF, BMP or TIFF). Default: the default character.")
     Path image;
 
     @Option(names = "--rig", paramLabel = "RIG.json", description = "Rig fitted to the picture. Default: the default character's rig for the default picture; "
@@ -77,18 +77,7 @@ public final class CharacterOptions {
         }
         org.posegen.skeleton.SkeletonData skeleton;
         if (rig == null && image != null) {
-            org.posegen.skeleton.fit.FitResult fit = FitCommand.fit(image, picture);
-            skeleton = fit.rig();
-            java.util.List<String> unsure = new java.util.ArrayList<>();
-            for (int j = 0; j < org.posegen.skeleton.fit.Biped.JOINT_COUNT; j++) {
-                if (fit.confidence(j) < org.posegen.skeleton.fit.FitResult.UNSURE) {
-                    unsure.add(org.posegen.skeleton.fit.Biped.JOINT_LABELS.get(j));
-                }
-            }
-            if (!unsure.isEmpty()) {
-                command.commandLine().getErr().println("posegen: note: the skeleton fitted to " + image.getFileName() + " may be off at the "
-                        + String.join(", ", unsure) + " (see: posegen fit --image IMG --out RIG.json --report; correct RIG.json, then pass --rig)");
-            }
+            skeleton = FitCommand.fitNoting(image, picture, command.commandLine().getErr()).rig();
         } else {
             skeleton = RigIO.read(rigPath());
         }

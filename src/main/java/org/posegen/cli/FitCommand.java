@@ -17,12 +17,12 @@ import picocli.CommandLine.Option;
 
 /** Fits the biped to a picture's silhouette and writes the rig. */
 @Command(name = "fit", mixinStandardHelpOptions = true,
-        description = {"Fit the 19-bone biped to a character picture automatically, from its alpha channel alone, "
-                + "and write the rig.",
-                "Needs one character standing upright with a head, two arms and two legs apart from the body; "
+        description = {"Fit the 19-bone biped to a character picture automatically, from its alpha channel (and the drawn lines "
+                + "where an arm lies over the body), and write the rig.",
+                "Needs one character standing upright with a head, two arms and two legs (they may touch the body); "
                         + "joints the outline does not show clearly are listed as unsure (check them in the editor)."})
 final class FitCommand implements Callable<Integer> {
-    @Option(names = "--image", paramLabel = "IMG", description = "Character picture (PNG or JPEG). Default: the default character.")
+    @Option(names = "--image", paramLabel = "IMG", description = "Character picture (PNG, JPEG, GIF, BMP or TIFF). Default: the default character.")
     Path image;
 
     @Option(names = "--out", required = true, paramLabel = "RIG.json", description = "Rig file to write.")
@@ -46,6 +46,25 @@ final class FitCommand implements Callable<Integer> {
     }
 
     /** Fits a picture read from {@code file}. @throws InputException naming the file when it cannot be fitted */
+    /**
+     * {@link #fit}, and a note on {@code err} naming the joints the fit is unsure of (the automatic fit
+     * behind {@code --image}: on the command line the user does not see them drawn red).
+     */
+    static FitResult fitNoting(Path file, BufferedImage picture, java.io.PrintWriter err) {
+        FitResult fit = fit(file, picture);
+        java.util.List<String> unsure = new java.util.ArrayList<>();
+        for (int j = 0; j < org.posegen.skeleton.fit.Biped.JOINT_COUNT; j++) {
+            if (fit.confidence(j) < FitResult.UNSURE) {
+                unsure.add(org.posegen.skeleton.fit.Biped.JOINT_LABELS.get(j));
+            }
+        }
+        if (!unsure.isEmpty()) {
+            err.println("posegen: note: the skeleton fitted to " + file.getFileName() + " may be off at the " + String.join(", ", unsure)
+                    + " (see: posegen fit --image IMG --out RIG.json --report; correct RIG.json, then pass --rig)");
+        }
+        return fit;
+    }
+
     static FitResult fit(Path file, BufferedImage picture) {
         try {
             return BipedFit.fit(picture);

@@ -91,7 +91,7 @@ public final class Main implements Runnable {
     }
 
     @Parameters(index = "0", arity = "0..1", paramLabel = "PICTURE|PROJECT",
-            description = "A PNG or JPEG picture to fit the biped to, or a .posegen project, to open in the editor.")
+            description = "A picture (PNG, JPEG, GIF, BMP or TIFF) to fit the biped to, or a .posegen project, to open in the editor.")
     Path file;
 
     @Option(names = "--frame-times", paramLabel = "N",

@@ -54,7 +54,7 @@ final class PoseCommand implements Callable<Integer> {
     public Integer call() {
         Path rigFile = rig != null ? rig : Home.defaultRig();
         OutputTarget.file(out, ".json", rigFile, PoseArgs.file(pose), image); // before any work: never over an input
-        SkeletonData data = rig == null && image != null ? FitCommand.fit(image, PictureIO.read(image)).rig() : RigIO.read(rigFile);
+        SkeletonData data = rig == null && image != null ? FitCommand.fitNoting(image, PictureIO.read(image), spec.commandLine().getErr()).rig() : RigIO.read(rigFile);
         Pose p = PoseArgs.forRig(pose, data, partial, spec.commandLine().getErr());
         Skeleton sk = new Skeleton(data);
         PoseArgs.apply(p, sk, pose);
