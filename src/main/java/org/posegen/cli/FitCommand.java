@@ -52,12 +52,7 @@ final class FitCommand implements Callable<Integer> {
      */
     static FitResult fitNoting(Path file, BufferedImage picture, java.io.PrintWriter err) {
         FitResult fit = fit(file, picture);
-        java.util.List<String> unsure = new java.util.ArrayList<>();
-        for (int j = 0; j < org.posegen.skeleton.fit.Biped.JOINT_COUNT; j++) {
-            if (fit.confidence(j) < FitResult.UNSURE) {
-                unsure.add(org.posegen.skeleton.fit.Biped.JOINT_LABELS.get(j));
-            }
-        }
+        java.util.List<String> unsure = fit.unsureLabels();
         if (!unsure.isEmpty()) {
             err.println("posegen: note: the skeleton fitted to " + file.getFileName() + " may be off at the " + String.join(", ", unsure)
                     + " (see: posegen fit --image IMG --out RIG.json --report; correct RIG.json, then pass --rig)");

@@ -29,10 +29,19 @@ public record FitResult(org.posegen.skeleton.SkeletonData rig, double[] confiden
 
     /** The names of the joints whose confidence is below {@link #UNSURE}. */
     public List<String> unsure() {
+        return unsure(Biped.JOINTS);
+    }
+
+    /** What a person calls the joints whose confidence is below {@link #UNSURE} ("left knee", ...). */
+    public List<String> unsureLabels() {
+        return unsure(Biped.JOINT_LABELS);
+    }
+
+    private List<String> unsure(List<String> names) {
         List<String> r = new ArrayList<>();
         for (int j = 0; j < confidence.length; j++) {
             if (confidence[j] < UNSURE) {
-                r.add(Biped.JOINTS.get(j));
+                r.add(names.get(j));
             }
         }
         return r;
