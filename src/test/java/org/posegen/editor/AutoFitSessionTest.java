@@ -63,11 +63,8 @@ class AutoFitSessionTest extends PoseDocumentTestBase {
 
     @Test
     void autoFitIsOneUndoStepAndAMovedJointIsNoLongerToCheck() throws Exception {
-        Path kid = Files.copy(KID, dir.resolve("kid.png"));
-        FitResult fit = BipedFit.fit(PictureIO.read(kid));
-        model.loader().importPicture(kid);
-        // move the whole rig off, then fit again
-        SkeletonData moved = SkeletonEdits.placeOver(model.rig(), new double[]{0, 0, 320, 414}, new double[]{30, 10, 300, 400});
+        FitResult fit = importKid();
+        SkeletonData moved = movedOff(model.rig()); // move the whole rig off, then fit again
         model.rigOperations().replaceRig(moved, "Moved");
         assertTrue(model.display().fitCheck().toCheck(model.rig()).isEmpty(), "moved joints are not to check");
         model.rigOperations().autoFit();
@@ -124,14 +121,8 @@ class AutoFitSessionTest extends PoseDocumentTestBase {
             for (String l : left) {
                 assertTrue(notice.contains(l), notice);
             }
-            int[] colours = other.display().controlPointColors();
-            for (int i = 0; i < Biped.JOINT_COUNT; i++) {
-                int bone = other.rig().indexOf(i == 0 ? "spine" : Biped.BONES.get(i - 1));
-                int want = left.contains(Biped.JOINT_LABELS.get(i)) ? RenderStyle.WARNING_CONTROL_POINT_COLOR
-                        : RenderStyle.DEFAULT_CONTROL_POINT_COLOR;
-                assertEquals(want, colours[other.joints().jointOf(bone, i != 0)], Biped.JOINT_LABELS.get(i));
-            }
-            // a project saved without an automatic fit has no marks, and opening it clears the old ones
+            assertWarningColours(other, i -> left.contains(Biped.JOINT_LABELS.get(i)));
+            // once every joint has been moved the project keeps no marks, and opening it clears the old ones
             Path plain = dir.resolve("plain.posegen");
             model.loader().openProject(file);
             model.rigOperations().replaceRig(SkeletonEdits.placeOver(model.rig(), new double[]{0, 0, 10, 10},
@@ -175,10 +166,8 @@ class AutoFitSessionTest extends PoseDocumentTestBase {
      */
     @Test
     void autoFitCarriesTheBonesBeyondTheBipedAlongWithTheirParents() throws Exception {
-        Path kid = Files.copy(KID, dir.resolve("kid.png"));
-        FitResult fit = BipedFit.fit(PictureIO.read(kid));
-        model.loader().importPicture(kid);
-        SkeletonData moved = SkeletonEdits.placeOver(model.rig(), new double[]{0, 0, 320, 414}, new double[]{30, 10, 300, 400});
+        FitResult fit = importKid();
+        SkeletonData moved = movedOff(model.rig());
         java.util.List<org.posegen.skeleton.BoneData> bones = new java.util.ArrayList<>(moved.bones());
         int spine = moved.indexOf("spine"), hand = moved.indexOf("hand_r");
         bones.add(new org.posegen.skeleton.BoneData("tail", spine, 150, 200, 120, 260, 1, 0));
@@ -221,19 +210,37 @@ class AutoFitSessionTest extends PoseDocumentTestBase {
         return r;
     }
 
+    /** Imports the kid into the session (the biped fitted to it); the fit it got. */
+    private FitResult importKid() throws java.io.IOException {
+        Path kid = Files.copy(KID, dir.resolve("kid.png"));
+        FitResult fit = BipedFit.fit(PictureIO.read(kid));
+        model.loader().importPicture(kid);
+        return fit;
+    }
+
+    /** {@code rig} moved and scaled off where the fit put it. */
+    private static SkeletonData movedOff(SkeletonData rig) {
+        return SkeletonEdits.placeOver(rig, new double[]{0, 0, 320, 414}, new double[]{30, 10, 300, 400});
+    }
+
     private static void assertWarningColoursOn(FitResult fit, EditorSession model) {
+        boolean any = assertWarningColours(model, j -> fit.confidence(j) < FitResult.UNSURE);
+        assertTrue(any || fit.unsure().isEmpty());
+    }
+
+    /** Each biped joint's control point is in the warning colour exactly when {@code toCheck} says so; whether any is. */
+    private static boolean assertWarningColours(EditorSession model, java.util.function.IntPredicate toCheck) {
         int[] colours = model.display().controlPointColors();
         SkeletonData rig = model.rig();
         boolean any = false;
         for (int j = 0; j < Biped.JOINT_COUNT; j++) {
             int b = rig.indexOf(j == 0 ? "spine" : Biped.BONES.get(j - 1));
             int point = model.joints().jointOf(b, j != 0);
-            int want = fit.confidence(j) < FitResult.UNSURE ? RenderStyle.WARNING_CONTROL_POINT_COLOR
-                    : RenderStyle.DEFAULT_CONTROL_POINT_COLOR;
+            int want = toCheck.test(j) ? RenderStyle.WARNING_CONTROL_POINT_COLOR : RenderStyle.DEFAULT_CONTROL_POINT_COLOR;
             any |= want == RenderStyle.WARNING_CONTROL_POINT_COLOR;
-            assertEquals(want, colours[point], Biped.JOINTS.get(j) + " confidence " + fit.confidence(j));
+            assertEquals(want, colours[point], Biped.JOINT_LABELS.get(j));
         }
-        assertTrue(any || fit.unsure().isEmpty());
+        return any;
     }
 
     private static void assertJointsAre(double[] want, SkeletonData rig) {

@@ -53,10 +53,7 @@ class MeshLayerTest {
         scene.setPicture(gl, TestPictures.flat(40, 20, 0xFFFF0000));
         MeshLayer part = scene.addLayer(gl);
         part.setMesh(gl, whole);
-        float[] left = whole.restPositions().clone();
-        for (int i = 0; i < left.length; i += 2) {
-            left[i] *= 0.5f; // covers x 0..20 only
-        }
+        float[] left = leftHalf(whole); // covers x 0..20 only
         part.updatePositions(gl, left);
         part.setPicture(gl, TestPictures.flat(40, 20, 0xFF0000FF));
         assertEquals(2, scene.layerCount());
@@ -84,11 +81,7 @@ class MeshLayerTest {
         SceneRenderer scene = new SceneRenderer();
         scene.init(gl);
         scene.setMesh(gl, whole);
-        float[] left = whole.restPositions().clone();
-        for (int i = 0; i < left.length; i += 2) {
-            left[i] *= 0.5f;
-        }
-        scene.updatePositions(gl, left); // the character covers x 0..20
+        scene.updatePositions(gl, leftHalf(whole)); // the character covers x 0..20
         scene.setPicture(gl, TestPictures.flat(40, 20, 0xFF00FF00));
         MeshLayer onion = scene.addLayer(gl).drawOrder(-1).opacity(0.25f);
         onion.setMesh(gl, whole); // at another frame: covers everything
@@ -182,10 +175,7 @@ class MeshLayerTest {
         back.vertexColors(red);
         MeshLayer front = scene.addLayer(gl).drawOrder(2);
         front.setMesh(gl, whole);
-        float[] left = whole.restPositions().clone();
-        for (int i = 0; i < left.length; i += 2) {
-            left[i] *= 0.5f; // covers x 0..20 only
-        }
+        float[] left = leftHalf(whole); // covers x 0..20 only
         front.updatePositions(gl, left);
         front.setPicture(gl, TestPictures.flat(40, 20, 0xFF00FF00));
 
@@ -217,5 +207,14 @@ class MeshLayerTest {
 
     private int[] read(int w, int h) {
         return GlTestSupport.readStraightArgb(gl, w, h);
+    }
+
+    /** The mesh's rest positions squeezed into the left half of the picture (x halved). */
+    private static float[] leftHalf(CanvasMesh whole) {
+        float[] left = whole.restPositions().clone();
+        for (int i = 0; i < left.length; i += 2) {
+            left[i] *= 0.5f;
+        }
+        return left;
     }
 }
