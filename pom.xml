@@ -21,6 +21,7 @@
     <jqwik.version>1.9.3</jqwik.version>
     <assertj-swing.version>3.17.1</assertj-swing.version>
     <jgltf.version>2.0.4</jgltf.version>
+    <metadata-extractor.version>2.22.0</metadata-extractor.version>
     <posegen.buildDir>${project.basedir}/target</posegen.buildDir>
   </properties>
 
@@ -61,6 +62,12 @@
       <groupId>com.formdev</groupId>
       <artifactId>flatlaf</artifactId>
       <version>${flatlaf.version}</version>
+    </dependency>
+    <dependency>
+      <!-- a picture's EXIF orientation (photos and scans stored sideways) -->
+      <groupId>com.drewnoakes</groupId>
+      <artifactId>metadata-extractor</artifactId>
+      <version>${metadata-extractor.version}</version>
     </dependency>
 
     <dependency>

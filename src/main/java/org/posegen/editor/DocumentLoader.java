@@ -18,6 +18,7 @@ import org.posegen.io.WeightsIO;
 import org.posegen.mesh.CanvasMesh;
 import org.posegen.parts.PartGroups;
 import org.posegen.parts.PartMap;
+import org.posegen.parts.PartPieces;
 import org.posegen.skeleton.LocalPose;
 import org.posegen.skeleton.SkeletonData;
 import org.posegen.skeleton.SkeletonEdits;
@@ -219,7 +220,14 @@ public final class DocumentLoader {
         short[] labels = null;
         if (p.partMap() != null) {
             try {
-                labels = PartMapIO.labels(file, p.partMap(), PartGroups.of(p.rig()).names(), img);
+                List<String> names = PartGroups.of(p.rig()).names();
+                labels = PartMapIO.labels(file, p.partMap(), names, img);
+                List<String> scattered = PartPieces.scattered(labels, img.getWidth(), img.getHeight(), names);
+                if (!scattered.isEmpty()) {
+                    notice = (notice == null ? "" : notice + ". ") + "The part map of " + file.getFileName() + " has parts in many"
+                            + " separate pieces (" + String.join(", ", scattered.subList(0, Math.min(3, scattered.size())))
+                            + (scattered.size() > 3 ? ", ..." : "") + "): posed, they come apart; join them with the part brush";
+                }
             } catch (InputException e) {
                 if (picture == null) {
                     throw e;

@@ -21,8 +21,9 @@ public final class PictureIO {
     }
 
     /**
-     * Reads a picture as TYPE_INT_ARGB. The size is checked from the header before any pixel is
-     * decoded, so a huge picture is refused quickly.
+     * Reads a picture as TYPE_INT_ARGB, upright as viewers show it (its EXIF orientation applied). The
+     * size is checked from the header before any pixel is decoded, so a huge picture is refused
+     * quickly; a PNG's chunk checksums are checked.
      *
      * @throws InputException for a missing, unreadable, corrupt, non-picture or too large file
      */
@@ -51,6 +52,9 @@ public final class PictureIO {
                             + Math.round((double) w * h / (1 << 20)) + " megapixels (at most "
                             + MAX_SIDE + " per side and " + (MAX_PIXELS >> 20) + " megapixels)");
                 }
+                if (format.equals("png")) {
+                    PngChunks.checkCrcs(file);
+                }
                 BufferedImage img = reader.read(0);
                 if (img.getColorModel().getColorSpace().getType() == java.awt.color.ColorSpace.TYPE_CMYK) {
                     throw new InputException(file, "is a CMYK picture (printing colours), and Posegen reads RGB pictures: save it"
@@ -61,7 +65,7 @@ public final class PictureIO {
                     throw new InputException(file, "holds " + count + (format.equals("gif") ? " pictures (an animated GIF)"
                             : " pages (a multi-page TIFF)") + ", and Posegen poses one still picture: save the one you want as a PNG");
                 }
-                return toArgb(img);
+                return PictureOrientation.upright(toArgb(img), PictureOrientation.of(file));
             } finally {
                 reader.dispose();
             }

@@ -55,10 +55,19 @@ final class UnsureJoints {
                 throw new InputException(file, ctx + "\"at\" must be end or start, got " + Json.brief(e.get("at")));
             }
             double[] p = Json.point(file, Json.field(file, e, "point", ctx), ctx + "\"point\"");
-            if (!Double.isFinite(p[0]) || !Double.isFinite(p[1])) {
-                throw new InputException(file, ctx + "\"point\" must be finite numbers, got " + Json.brief(e.get("point")));
+            double max = SkeletonData.MAX_COORDINATE;
+            if (!(Math.abs(p[0]) <= max) || !(Math.abs(p[1]) <= max)) {
+                throw new InputException(file, ctx + "\"point\" must be finite numbers within " + (long) max
+                        + " pixels of the picture's corner, as the rig's joints are, got " + Json.brief(e.get("point")));
             }
-            r.add(new UnsureJoint(bone.asText(), at.equals("start"), p[0], p[1]));
+            UnsureJoint j = new UnsureJoint(bone.asText(), at.equals("start"), p[0], p[1]);
+            for (int k = 0; k < r.size(); k++) {
+                if (r.get(k).bone().equals(j.bone()) && r.get(k).start() == j.start()) {
+                    throw new InputException(file, ctx + "the " + at + " of '" + j.bone() + "' is listed twice (also unsure[" + k
+                            + "])");
+                }
+            }
+            r.add(j);
         }
         return r;
     }

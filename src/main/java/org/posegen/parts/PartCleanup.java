@@ -16,41 +16,8 @@ final class PartCleanup {
     /** As {@link #keepConnected(short[], int, int, int)}, but pieces with a pixel where {@code anchored} is true stay. */
     static void keepConnected(short[] labels, int w, int h, int parts, boolean[] anchored) {
         int[] comp = new int[labels.length];
-        java.util.Arrays.fill(comp, -1);
-        int[] queue = new int[labels.length];
-        java.util.List<int[]> pieces = new java.util.ArrayList<>(); // {label, size, start pixel, offset in order1}
         int[] order1 = new int[labels.length]; // every piece's pixels, piece after piece
-        int filled = 0;
-        for (int s = 0; s < labels.length; s++) {
-            if (labels[s] < 0 || comp[s] >= 0) {
-                continue;
-            }
-            int id = pieces.size();
-            int head = 0, tail = 0;
-            queue[tail++] = s;
-            comp[s] = id;
-            while (head < tail) {
-                int u = queue[head++];
-                int ux = u % w, uy = u / w;
-                for (int dy = -1; dy <= 1; dy++) {
-                    int y = uy + dy;
-                    if (y < 0 || y >= h) {
-                        continue;
-                    }
-                    for (int dx = -1; dx <= 1; dx++) {
-                        int x = ux + dx;
-                        int v = y * w + x;
-                        if (x >= 0 && x < w && comp[v] < 0 && labels[v] == labels[s]) {
-                            comp[v] = id;
-                            queue[tail++] = v;
-                        }
-                    }
-                }
-            }
-            System.arraycopy(queue, 0, order1, filled, tail);
-            pieces.add(new int[]{labels[s], tail, s, filled});
-            filled += tail;
-        }
+        java.util.List<int[]> pieces = pieces(labels, w, h, comp, order1);
         int[] largest = new int[parts];
         java.util.Arrays.fill(largest, -1);
         for (int id = 0; id < pieces.size(); id++) {
@@ -103,5 +70,48 @@ final class PartCleanup {
                 }
             }
         }
+    }
+
+    /**
+     * The 8-connected pieces of each part: {label, size, start pixel, offset in {@code order1}} each;
+     * {@code comp} gets each labelled pixel's piece, {@code order1} every piece's pixels, piece after piece
+     * (both picture-sized).
+     */
+    static java.util.List<int[]> pieces(short[] labels, int w, int h, int[] comp, int[] order1) {
+        java.util.Arrays.fill(comp, -1);
+        int[] queue = new int[labels.length];
+        java.util.List<int[]> pieces = new java.util.ArrayList<>(); // {label, size, start pixel, offset in order1}
+        int filled = 0;
+        for (int s = 0; s < labels.length; s++) {
+            if (labels[s] < 0 || comp[s] >= 0) {
+                continue;
+            }
+            int id = pieces.size();
+            int head = 0, tail = 0;
+            queue[tail++] = s;
+            comp[s] = id;
+            while (head < tail) {
+                int u = queue[head++];
+                int ux = u % w, uy = u / w;
+                for (int dy = -1; dy <= 1; dy++) {
+                    int y = uy + dy;
+                    if (y < 0 || y >= h) {
+                        continue;
+                    }
+                    for (int dx = -1; dx <= 1; dx++) {
+                        int x = ux + dx;
+                        int v = y * w + x;
+                        if (x >= 0 && x < w && comp[v] < 0 && labels[v] == labels[s]) {
+                            comp[v] = id;
+                            queue[tail++] = v;
+                        }
+                    }
+                }
+            }
+            System.arraycopy(queue, 0, order1, filled, tail);
+            pieces.add(new int[]{labels[s], tail, s, filled});
+            filled += tail;
+        }
+        return pieces;
     }
 }

@@ -19,6 +19,7 @@ import org.junit.jupiter.api.Test;
 import org.posegen.editor.document.Mode;
 import org.posegen.io.InputException;
 import org.posegen.io.Json;
+import org.posegen.parts.PartMap;
 import org.posegen.parts.PartedCharacter;
 
 /** The session's body parts: the setting, the part brush and the cut tool as undo steps, the tinted display, and the project file. */
@@ -203,6 +204,7 @@ class BodyPartsSessionTest extends PoseDocumentTestBase {
             other.loader().openProject(file);
             assertTrue(other.parts().on());
             assertArrayEquals(labels, other.parts().mapNow().labels(), "the part map reopens pixel for pixel");
+            assertNull(other.takeNotice(), "an automatic map with a brush stroke opens without a word");
             assertFalse(other.canUndo(), "opening is not an edit");
             // parts off saves no parts, and a project without them opens with them off
             other.parts().setOn(false);
@@ -233,5 +235,32 @@ class BodyPartsSessionTest extends PoseDocumentTestBase {
         e = assertThrows(InputException.class, () -> model.loader().openProject(file));
         assertTrue(e.getMessage().contains("\"mode\" must be auto or none"), e.getMessage());
         assertTrue(model.parts().on(), "a failed open leaves the session as it was");
+    }
+
+    @Test
+    void aPartMapInManyPiecesOpensWithANoticeNamingTheScatteredParts() throws Exception {
+        partsOn();
+        PartMap auto = model.parts().mapNow();
+        short[] scattered = auto.labels().clone();
+        int w = auto.width(), head = head();
+        for (int i = 0; i < scattered.length; i++) {
+            int x = i % w, y = i / w;
+            if (scattered[i] >= 0 && x % 20 == 0 && y % 20 == 0) {
+                scattered[i] = (short) head; // single head pixels sprinkled over the whole character
+            }
+        }
+        Path file = dir.resolve("scattered.posegen");
+        model.loader().saveProject(file);
+        ObjectNode root = (ObjectNode) Json.read(file);
+        ((ObjectNode) root.get("parts")).set("map", org.posegen.io.PartMapIO.toJson(w, auto.height(), auto.groups().names(), scattered));
+        Files.write(file, Json.bytes(root));
+        model.takeNotice();
+        model.loader().openProject(file);
+        assertArrayEquals(scattered, model.parts().mapNow().labels(), "the map is kept as the user made it");
+        String notice = model.takeNotice();
+        assertNotNull(notice);
+        int pieces = org.posegen.parts.PartPieces.counts(scattered, w, auto.height(), auto.partCount())[head];
+        assertTrue(pieces > org.posegen.parts.PartPieces.MANY, "pieces " + pieces);
+        assertTrue(notice.contains("scattered.posegen") && notice.contains(auto.groups().name(head) + " (" + pieces + " pieces)"), notice);
     }
 }

@@ -99,6 +99,10 @@ class ProjectIOTest extends PoseDocumentTestBase {
                         "\"at\" must be end or start"},
                 {"unsurepoint.posegen", good.replace("\"posegen\" : 1", "\"posegen\" : 1, \"unsure\" : [{\"bone\" : \"head\", \"at\" : \"end\", \"point\" : [1e999, 2]}]"),
                         "\"point\" must be finite"},
+                {"unsuretwice.posegen", good.replace("\"posegen\" : 1", "\"posegen\" : 1, \"unsure\" : [{\"bone\" : \"head\", \"at\" : \"end\", \"point\" : [1, 2]},"
+                        + " {\"bone\" : \"head\", \"at\" : \"end\", \"point\" : [3, 4]}]"), "unsure[1]: the end of 'head' is listed twice (also unsure[0])"},
+                {"unsurefar.posegen", good.replace("\"posegen\" : 1", "\"posegen\" : 1, \"unsure\" : [{\"bone\" : \"head\", \"at\" : \"end\", \"point\" : [1e300, -1e300]}]"),
+                        "unsure[0]: \"point\" must be finite numbers within 1000000 pixels"},
                 {"unsurelist.posegen", good.replace("\"posegen\" : 1", "\"posegen\" : 1, \"unsure\" : 5"), "\"unsure\" must be a list"},
         };
         for (String[] c : cases) {
