@@ -39,7 +39,7 @@ final class PartsCommand implements Callable<Integer> {
         for (int p = 0; p < areas.length; p++) {
             sb.append(p == 0 ? "" : ", ").append(map.groups().name(p)).append(' ').append(areas[p]);
         }
-        System.out.println("wrote " + out + " (" + map.partCount() + (map.partCount() == 1 ? " part" : " parts") + ", pixels: " + sb + ")");
+        System.out.println("wrote " + out + " (" + Counted.of(map.partCount(), "part") + ", pixels: " + sb + ")");
         return 0;
     }
 }

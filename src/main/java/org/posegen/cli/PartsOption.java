@@ -26,7 +26,7 @@ public final class PartsOption {
         }
         int n = org.posegen.parts.PartGroups.of(c.rig()).partCount();
         try (StderrProgress p = StderrProgress.start("cutting " + c.picture().getWidth() + "x" + c.picture().getHeight()
-                + " picture into " + n + " body parts", 0)) {
+                + " picture into " + Counted.of(n, "body part"), 0)) {
             return PartedCharacter.of(c);
         }
     }

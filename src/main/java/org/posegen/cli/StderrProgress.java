@@ -9,12 +9,13 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
 
 /**
- * StderrProgress on stderr for work that takes longer than {@value #QUIET_MS} ms: nothing for quick
+ * StderrProgress on stderr for work that takes longer than 2 s ({@link #QUIET_MS}): nothing for quick
  * work, then a line every two seconds saying what runs, how far it is (when counted) and how long
  * it has taken. Only the command line reports (the editor has its own status bar).
  */
 final class StderrProgress implements AutoCloseable {
-    static final long QUIET_MS = 2000;
+    /** Quiet as long as a frame export is (the same 2 s). */
+    static final long QUIET_MS = org.posegen.frames.Progress.QUIET_NANOS / 1_000_000;
     private static final ScheduledExecutorService TIMER = Executors.newSingleThreadScheduledExecutor(r -> {
         Thread t = new Thread(r, "posegen-progress");
         t.setDaemon(true);

@@ -73,7 +73,7 @@ final class WeightsCommand implements Callable<Integer> {
             vertices[0] = row;
             wr.flush();
         });
-        System.out.println("wrote " + out + " (" + vertices[0] + " vertices" + (pc == null ? "" : " in " + meshes + " parts") + " x " + rig.boneCount() + " bones, "
+        System.out.println("wrote " + out + " (" + vertices[0] + " vertices" + (pc == null ? "" : " in " + Counted.of(meshes, "part")) + " x " + Counted.of(rig.boneCount(), "bone") + ", "
                 + c.settings().method().id() + ", sigma " + String.format(java.util.Locale.ROOT, "%.2f", c.sigma()) + " px)");
         return 0;
     }

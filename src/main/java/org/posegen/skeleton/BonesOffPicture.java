@@ -4,13 +4,16 @@ import java.util.ArrayList;
 import java.util.List;
 
 /**
- * The bones of a rig that lie nowhere over a picture's opaque area: a sign that the rig was made
- * for another picture (its parts and weights would come out empty or wrong). A bone counts as over
- * the picture when one of {@value #SAMPLES} points evenly spaced from its start to its end is within
- * {@link #radius} pixels of an opaque pixel. Stateless; positions in picture pixels.
+ * The bones of a rig that lie mostly off a picture's opaque area: a sign that the rig was made for
+ * another picture, or that a bone was dragged out of the character (its parts and weights would come
+ * out empty or wrong). A bone counts as over the picture when at least {@value #OVER} of
+ * {@value #SAMPLES} points evenly spaced from its start to its end are within {@link #radius} pixels
+ * of an opaque pixel. Stateless; positions in picture pixels.
  */
 public final class BonesOffPicture {
     static final int SAMPLES = 9;
+    /** Samples over the opaque area that make a bone count as over the picture: more than half. */
+    static final int OVER = SAMPLES / 2 + 1;
 
     private BonesOffPicture() {
     }
@@ -20,7 +23,7 @@ public final class BonesOffPicture {
         return (int) Math.max(2, Math.round(0.01 * Math.hypot(w, h)));
     }
 
-    /** The names of {@code rig}'s bones off the opaque area of {@code alpha} ({@code w} x {@code h}, row by row), in rig order. */
+    /** The names of {@code rig}'s bones mostly off the opaque area of {@code alpha} ({@code w} x {@code h}, row by row), in rig order. */
     public static List<String> of(SkeletonData rig, byte[] alpha, int w, int h) {
         if (alpha.length != w * h) {
             throw new IllegalArgumentException("alpha has " + alpha.length + " pixels, not " + w + "x" + h);
@@ -29,12 +32,12 @@ public final class BonesOffPicture {
         List<String> off = new ArrayList<>();
         for (int b = 0; b < rig.boneCount(); b++) {
             BoneData d = rig.bone(b);
-            boolean over = false;
-            for (int s = 0; s < SAMPLES && !over; s++) {
+            int over = 0;
+            for (int s = 0; s < SAMPLES && over < OVER; s++) {
                 double t = s / (SAMPLES - 1.0);
-                over = opaqueNear(alpha, w, h, d.startX() + t * (d.endX() - d.startX()), d.startY() + t * (d.endY() - d.startY()), r);
+                over += opaqueNear(alpha, w, h, d.startX() + t * (d.endX() - d.startX()), d.startY() + t * (d.endY() - d.startY()), r) ? 1 : 0;
             }
-            if (!over) {
+            if (over < OVER) {
                 off.add(d.name());
             }
         }
@@ -59,13 +62,13 @@ public final class BonesOffPicture {
         return false;
     }
 
-    /** One line naming the bones off the picture (at most five by name), or null when there are none. */
+    /** One line naming the bones mostly off the picture (at most five by name), or null when there are none. */
     public static String note(List<String> off, int boneCount, String rigName, String pictureName) {
         if (off.isEmpty()) {
             return null;
         }
         String names = String.join(", ", off.subList(0, Math.min(5, off.size()))) + (off.size() > 5 ? ", ..." : "");
-        return rigName + ": " + off.size() + " of " + boneCount + " bones (" + names + ") lie outside " + pictureName
+        return rigName + ": " + off.size() + " of " + boneCount + " bones (" + names + ") lie mostly outside " + pictureName
                 + "'s opaque area: is the rig made for another picture? (without --rig, the biped is fitted to the picture)";
     }
 }

@@ -94,8 +94,22 @@ class PartsCommandTest {
         assertEquals(0, cli.exit, "a note, not a refusal: " + cli.err);
         int n = rig.boneCount() - 1;
         assertTrue(cli.err.contains("posegen: note: " + moved + ": " + n + " of " + rig.boneCount() + " bones ("), cli.err);
-        assertTrue(cli.err.contains("lie outside biped.png's opaque area"), cli.err);
+        assertTrue(cli.err.contains("lie mostly outside biped.png's opaque area"), cli.err);
         assertFalse(cli.err.contains("head"), "the head is over the picture: " + cli.err);
+        // a sword in the right hand that runs far out of the picture's opaque area: named, though its hilt is in the hand
+        int hand = rig.indexOf("hand_r");
+        var h = rig.bone(hand);
+        double dx = h.endX() - h.startX(), dy = h.endY() - h.startY(), len = Math.hypot(dx, dy);
+        java.util.List<org.posegen.skeleton.BoneData> armed = new java.util.ArrayList<>();
+        for (int b = 0; b < rig.boneCount(); b++) {
+            armed.add(rig.bone(b));
+        }
+        armed.add(h.withName("sword").withParent(hand).withPositions(h.endX(), h.endY(), h.endX() + 600 * dx / len, h.endY() + 600 * dy / len));
+        Path sword = dir.resolve("sword.rig.json");
+        org.posegen.io.RigIO.write(sword, rig.withBones(armed));
+        cli.run("parts", "--image", cli.picture.toString(), "--rig", sword.toString(), "--out", out.toString());
+        assertEquals(0, cli.exit, cli.err);
+        assertTrue(cli.err.contains(": 1 of " + armed.size() + " bones (sword) lie mostly outside"), cli.err);
     }
 
     @Test
