@@ -3,7 +3,8 @@ package org.posegen.skeleton.fit;
 import java.awt.image.BufferedImage;
 
 /**
- * The lines a drawing is outlined with, seen from the working grid: how much of the picture around
+ * The drawing seen from the working grid: its colours ({@link #colour}) and, mostly, the lines it
+ * is outlined with: how much of the picture around
  * a cell-space point is dark ink (opaque and darker than {@link #DARK}), 0..1. Clip art draws every
  * part with dark strokes, so an arm lying over the body, which the alpha does not show, still has
  * its two sides drawn ({@link ArmOverBody}). The dark map is made on first use only (from the
@@ -49,6 +50,17 @@ final class Ink {
         double tx = px - x0, ty = py - y0;
         return (1 - ty) * ((1 - tx) * s.pixel(x0, y0) + tx * s.pixel(x0 + 1, y0))
                 + ty * ((1 - tx) * s.pixel(x0, y0 + 1) + tx * s.pixel(x0 + 1, y0 + 1));
+    }
+
+    /** The picture's colour (0xRRGGBB) at a cell-space point, the nearest pixel's; -1 outside the picture or where it is less than half opaque. */
+    int colour(double cx, double cy) {
+        double x = mirror ? m.w - cx : cx;
+        int px = (int) Math.floor(m.pictureX(x)), py = (int) Math.floor(m.pictureY(cy));
+        if (px < 0 || py < 0 || px >= picture.getWidth() || py >= picture.getHeight()) {
+            return -1;
+        }
+        int c = picture.getRGB(px, py);
+        return (c >>> 24) < 128 ? -1 : c & 0xFFFFFF;
     }
 
     private double pixel(int x, int y) {

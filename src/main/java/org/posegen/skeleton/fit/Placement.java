@@ -252,13 +252,15 @@ final class Placement {
             }
             needCut(spine, why);
         }
-        double hips = shoulderY + (HIPS - SHOULDERS) * height, hipY = (roots[2][1] + roots[3][1]) / 2;
+        double hips = Double.isNaN(plan.hiddenHips) ? shoulderY + (HIPS - SHOULDERS) * height : plan.hiddenHips;
+        double hipY = (roots[2][1] + roots[3][1]) / 2;
         if (hipY > hips + 0.08 * height) {
             Trace l = limbs[2], r = limbs[3];
             boolean gap = !Double.isNaN(crotch);
             double from = gap ? crotch + 0.5 : Math.max(l.y[l.size() - 1], r.y[r.size() - 1]);
             double x = gap ? BodyShape.gapMiddle(m, l, r, crotch) : (l.x[l.size() - 1] + r.x[r.size() - 1]) / 2;
-            Cuts.legs(m, plan.cells, x, from, hips + 0.5 * (rLimb[2] + rLimb[3]));
+            plan.hiddenHips = HiddenHips.hips(m, ink, l, r, x, from, shoulderY, height, 0.5 * (rLimb[2] + rLimb[3]));
+            Cuts.legs(m, plan.cells, x, from, (Double.isNaN(plan.hiddenHips) ? hips : plan.hiddenHips) + 0.5 * (rLimb[2] + rLimb[3]));
             plan.legs = true;
             needCut(spine, "no recognisable biped: the legs part " + Math.round(100 * (hipY - hips) / height)
                     + "% of the height below where hips are");

@@ -35,13 +35,10 @@ class BipedFitTest {
     }
 
     /**
-     * Mean <= 2.5 % and largest <= 8 % of the height on every picture but one: the doctor, whose
-     * mean misses (measured: mean 2.77 %, largest 7.35 %, her right hip). Her left forearm and hand,
-     * which lie over her coat, are found from the drawing's lines; what is left is her hips and knees
-     * under the coat and the skirt: the legs are parted by a cut from the skirt's hem up to where hips
-     * usually are, while her hips, at the coat's hem, lie 0.39 of her height below the shoulders (0.23
-     * to 0.35 on every other picture), about 50 px lower. On every picture, that one included, a joint
-     * more than 8 % off must be one the fit says it is unsure of.
+     * Mean <= 2.5 % and largest <= 8 % of the height on every picture, and on every picture a
+     * joint more than 8 % off must be one the fit says it is unsure of. The doctor's hips and knees
+     * lie under her coat and skirt: they are found at the top of the skirt that holds both legs
+     * ({@link HiddenHips}), as on the drawn figure with a skirt under a long top.
      */
     @Test
     void everyPictureOfTheTestSetIsWithinTheTargets() {
@@ -54,9 +51,7 @@ class BipedFitTest {
             FitCases.Error t = FitCases.error(FitCases.template(c.picture()), c);
             table.append(String.format(Locale.ROOT, "%-45s fit mean %.2f%% max %.2f%% (%s); template mean %.2f%% max %.2f%%%n",
                     c.name(), e.mean(), e.max(), e.worst(), t.mean(), t.max()));
-            if (HIDDEN_HIPS.stream().noneMatch(c.name()::startsWith)) {
-                ok &= e.mean() <= 2.5 && e.max() <= 8;
-            }
+            ok &= e.mean() <= 2.5 && e.max() <= 8;
             for (int j = 0; j < Biped.JOINT_COUNT; j++) {
                 double d = Math.hypot(f[2 * j] - c.truth()[2 * j], f[2 * j + 1] - c.truth()[2 * j + 1]) / c.height();
                 assertTrue(d <= 0.08 || fits[i].confidence(j) < FitResult.UNSURE, c.name() + ": " + Biped.JOINTS.get(j) + " is "
@@ -69,9 +64,6 @@ class BipedFitTest {
                 + cases.size());
     }
 
-    /** The pictures whose hips a garment hides lower than a person's proportions put them (see above). */
-    static final List<String> HIDDEN_HIPS = List.of("doctor");
-
     /**
      * The doctor's left forearm and hand lie over her coat, so the alpha shows no arm there; the
      * drawing's lines do: her wrist and hand tip are found within 2 % of her height. The same
@@ -82,19 +74,44 @@ class BipedFitTest {
     void aForearmDrawnOverTheBodyIsFoundFromTheDrawnLines() {
         int doctor = 3;
         FitCases.Case c = cases.get(doctor);
-        BufferedImage flat = blank(c.picture().getWidth(), c.picture().getHeight());
-        for (int y = 0; y < flat.getHeight(); y++) {
-            for (int x = 0; x < flat.getWidth(); x++) {
-                flat.setRGB(x, y, (c.picture().getRGB(x, y) & 0xFF000000) | 0xE0C0A0);
-            }
-        }
-        double[] lines = Biped.joints(fits[doctor].rig()), none = Biped.joints(BipedFit.fit(flat).rig());
+        double[] lines = Biped.joints(fits[doctor].rig()), none = Biped.joints(BipedFit.fit(flat(c.picture())).rig());
         for (int j : new int[]{10, 11}) { // lower_arm_r (the wrist), hand_r (the tip): her left, the picture's right
             double found = Math.hypot(lines[2 * j] - c.truth()[2 * j], lines[2 * j + 1] - c.truth()[2 * j + 1]) / c.height();
             double flatOff = Math.hypot(none[2 * j] - c.truth()[2 * j], none[2 * j + 1] - c.truth()[2 * j + 1]) / c.height();
             assertTrue(found <= 0.02, Biped.JOINTS.get(j) + " is " + 100 * found + "% off");
             assertTrue(flatOff > 0.05, Biped.JOINTS.get(j) + " without lines is " + 100 * flatOff + "% off: found from the outline?");
         }
+    }
+
+    /**
+     * Hips a skirt hides (the doctor's, under her coat; the drawn figure's, under a long top) are
+     * found at the top of the skirt, which holds both legs above where they part: the pelvis within
+     * 3 % of the height. The same silhouettes in one flat colour show no garment, so the hips go
+     * where a person's usual proportions put them, more than 4 % off: the colours, not the outline,
+     * found them.
+     */
+    @Test
+    void hipsASkirtHidesAreFoundAtTheSkirtsTop() {
+        for (String name : List.of("doctor", "skirt under a long top")) {
+            int i = java.util.stream.IntStream.range(0, cases.size()).filter(k -> cases.get(k).name().startsWith(name)).findFirst().orElseThrow();
+            FitCases.Case c = cases.get(i);
+            double[] seen = Biped.joints(fits[i].rig()), flat = Biped.joints(BipedFit.fit(flat(c.picture())).rig());
+            double found = Math.hypot(seen[0] - c.truth()[0], seen[1] - c.truth()[1]) / c.height();
+            double without = Math.hypot(flat[0] - c.truth()[0], flat[1] - c.truth()[1]) / c.height();
+            assertTrue(found <= 0.03, name + ": the pelvis is " + 100 * found + "% off");
+            assertTrue(without > 0.04, name + ": the pelvis in one flat colour is " + 100 * without + "% off: found from the outline?");
+        }
+    }
+
+    /** The picture's alpha with one flat colour: the outline without its lines and colours. */
+    private static BufferedImage flat(BufferedImage p) {
+        BufferedImage flat = blank(p.getWidth(), p.getHeight());
+        for (int y = 0; y < flat.getHeight(); y++) {
+            for (int x = 0; x < flat.getWidth(); x++) {
+                flat.setRGB(x, y, (p.getRGB(x, y) & 0xFF000000) | 0xE0C0A0);
+            }
+        }
+        return flat;
     }
 
     @Test
@@ -209,7 +226,7 @@ class BipedFitTest {
 
     @Test
     void aMirroredPictureGivesTheMirroredRigWithinOnePixel() {
-        for (int i : new int[]{0, 1, 3, 4, 5, 12, 15}) {
+        for (int i = 0; i < cases.size(); i++) {
             BufferedImage p = cases.get(i).picture();
             int w = p.getWidth();
             BufferedImage m = blank(w, p.getHeight());

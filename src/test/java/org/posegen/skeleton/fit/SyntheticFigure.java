@@ -37,6 +37,15 @@ public final class SyntheticFigure {
      */
     boolean leftArmOver;
     double leftArmDown = 85, overBend = 70;
+    /**
+     * A skirt (null: none) tucked under the torso's bottom, down to {@code skirtHem} below the hip
+     * joints, flaring by {@code skirtFlare} beyond the torso's sides at the hem: it hides the hips
+     * and the tops of the legs, which emerge below it.
+     */
+    Color skirt;
+    double skirtHem = 0.14, skirtFlare = 0.02;
+    /** The torso drawn on down as a long coat to {@code coatHem} below the hip joints (0: a shirt ending at the hips), {@code coatFlare} wider each side there. */
+    double coatHem, coatFlare;
     // look
     double outline = 0;
     Color outlineColour = new Color(40, 30, 30), skin = new Color(240, 200, 160), shirt = new Color(200, 60, 60),
@@ -123,9 +132,30 @@ public final class SyntheticFigure {
                 }
                 arm(g, pass, grow, ra, hrr, sh, elbow, wrist, handC);
             }
+            if (skirt != null) {
+                double hem = hipY + skirtHem * u, flare = tw + skirtFlare * u + grow;
+                Path2D.Double k = new Path2D.Double();
+                k.moveTo(centreX - tw - grow, torsoBottom - 0.3 * tw);
+                k.lineTo(centreX + tw + grow, torsoBottom - 0.3 * tw);
+                k.lineTo(centreX + flare, hem + grow);
+                k.lineTo(centreX - flare, hem + grow);
+                k.closePath();
+                g.setColor(pass == 0 ? outlineColour : skirt);
+                g.fill(k);
+            }
             g.setColor(pass == 0 ? outlineColour : shirt);
             g.fill(new RoundRectangle2D.Double(centreX - tw - grow, torsoTop - grow, 2 * (tw + grow), torsoBottom - torsoTop + 2 * grow,
                     0.6 * tw, 0.6 * tw));
+            if (coatHem > 0) {
+                double hem = hipY + coatHem * u, flare = tw + coatFlare * u + grow;
+                Path2D.Double k = new Path2D.Double();
+                k.moveTo(centreX - tw - grow, torsoTop + 0.5 * tw);
+                k.lineTo(centreX + tw + grow, torsoTop + 0.5 * tw);
+                k.lineTo(centreX + flare, hem + grow);
+                k.lineTo(centreX - flare, hem + grow);
+                k.closePath();
+                g.fill(k);
+            }
             g.setColor(pass == 0 ? outlineColour : skin);
             double nw = 0.4 * ha;
             g.fill(new java.awt.geom.Rectangle2D.Double(centreX - nw - grow, headCy, 2 * (nw + grow), torsoTop - headCy + 1));
