@@ -30,7 +30,7 @@ final class Cuts {
         final boolean[] alongBody = new boolean[2];
         /** Each side's cut along the body (null when none), apart from {@link #cells}, so that it can be made again shorter. */
         final boolean[][] along = new boolean[2][];
-        /** Each side's cut along the body: the middle x, the first row and the inset it was made with. */
+        /** Each side's cut along the body: the middle x, the first row, the inset it was made with and the last row. */
         final double[][] alongAt = new double[2][];
         /** The elbow's row of a forearm found over the body, by side (NaN: none): the cut along the body ends there. */
         final double[] elbowOver = {Double.NaN, Double.NaN};
@@ -48,7 +48,7 @@ final class Cuts {
         void alongBody(WorkMask m, int side, double xMid, double y0, double y1, double inset) {
             alongBody[side] = true;
             along[side] = new boolean[cells.length];
-            alongAt[side] = new double[]{xMid, y0, inset};
+            alongAt[side] = new double[]{xMid, y0, inset, y1};
             Cuts.alongBody(m, along[side], 2 * side - 1, xMid, y0, y1, inset);
         }
 
@@ -195,6 +195,28 @@ final class Cuts {
         if (!Double.isNaN(px)) {
             segment(m, cut, px, py, px + side * (inset + 2), py);
         }
+    }
+
+    /**
+     * The arc length at which an arm's path ends: for an arm cut free along the body ({@code at}, the
+     * cut's {@link Plan#alongAt}, else null), where the path comes within a half width {@code r} of
+     * the cut's last row, plus that half width: the path's last cells may curl along the cut's turn
+     * out to the outline, into one corner or the other of the strip's end as the outline shifts by
+     * part of a cell (a wrist placed from the path's end moved 13 cells between a figure and the same
+     * figure drawn at twice the size).
+     */
+    static double armEnd(Trace t, double[] at, double r) {
+        if (at == null) {
+            return t.length();
+        }
+        double y = at[3] - r;
+        for (int i = 1; i < t.size(); i++) {
+            if (t.y[i] >= y && t.y[i - 1] < y) { // between path points, so the end moves smoothly with the outline
+                double f = (y - t.y[i - 1]) / (t.y[i] - t.y[i - 1]);
+                return Math.min(t.length(), t.s[i - 1] + f * (t.s[i] - t.s[i - 1]) + r);
+            }
+        }
+        return t.length();
     }
 
     /** The outer edge (a cell boundary) of the outermost opaque cell of row {@code y} on {@code side} of {@code xMid}, or NaN. */

@@ -179,7 +179,7 @@ final class Placement {
             if (loopArm[side]) {
                 placeLoopArm(limbs[side], rootArc[side], rLimb[side], 4 + 4 * side);
             } else {
-                placeArm(limbs[side], rootArc[side], 4 + 4 * side);
+                placeArm(limbs[side], rootArc[side], rLimb[side], 4 + 4 * side);
                 if (plan.alongBody[side]) {
                     overBody(limbs[side], rootArc[side], rLimb[side], 4 + 4 * side, 1 - 2 * side);
                 }
@@ -299,8 +299,8 @@ final class Placement {
         return null;
     }
 
-    private void placeArm(Trace t, double s0, int j) {
-        double sT = t.length();
+    private void placeArm(Trace t, double s0, double r, int j) {
+        double sT = Cuts.armEnd(t, plan.alongAt[(j - 4) / 4], r);
         confidence[j + 3] = 0.9;
         double len = sT - s0;
         double a = sT - 0.45 * len, b = sT - 0.03 * height;
@@ -339,7 +339,7 @@ final class Placement {
         double sW = shown * narrowArc + (1 - shown) * (sT - 0.07 * height);
         confidence[j + 2] = shown * clamp(0.5 + (after / t.width(iw) - 1.25)) + (1 - shown) * 0.4;
         set(j + 2, t.pointAt(sW));
-        set(j + 3, Tips.farthestFrom(m, height, t.pointAt(sW), t, sT));
+        set(j + 3, Tips.farthestFrom(m, height, t.pointAt(sW), t, t.length()));
         placeMiddle(t, s0, sW, 0.52, j + 1);
     }
 

@@ -273,13 +273,36 @@ class BipedFitTest {
         }
     }
 
-    private static void assertTwiceTheJointsAtTwiceTheSize(String name, BufferedImage p, FitResult fit) {
+    /**
+     * Regression: the arms of a figure whose arms lie inside the torso's outline, drawn at 0.8 times
+     * its size and shifted 0.37 px, are cut free along the body; the wrist, placed a hand's length up
+     * from the arm path's end, moved 25.7 px at twice the size, because the path's last cells curl
+     * along the cut's turn out to the outline into one corner of the strip's end or the other. The
+     * path now ends where it comes within a half width of the cut's last row ({@link Cuts#armEnd}):
+     * elbows and wrists within 2 px. (Its ankles still move up to 7 px there: the foot's corner.)
+     */
+    @Test
+    void anArmCutFreeAlongTheBodyHasTheSameWristAtTwiceTheSize() {
+        SyntheticFigure f = FitCases.synthetic().stream().filter(s -> s.name.startsWith("arms along the body")).findFirst().orElseThrow();
+        BufferedImage p = FitCases.redrawn(f, 0.8, 0.37);
+        double[] a = Biped.joints(BipedFit.fit(p).rig()), b = Biped.joints(BipedFit.fit(twice(p)).rig());
+        for (int j : new int[]{5, 6, 9, 10}) {
+            double d = Math.hypot(b[2 * j] - 2 * a[2 * j], b[2 * j + 1] - 2 * a[2 * j + 1]);
+            assertTrue(d <= 2, Biped.JOINTS.get(j) + " at 2x off by " + d + " px");
+        }
+    }
+
+    private static BufferedImage twice(BufferedImage p) {
         BufferedImage big = blank(2 * p.getWidth(), 2 * p.getHeight());
         Graphics2D g = big.createGraphics();
         g.setRenderingHint(RenderingHints.KEY_INTERPOLATION, RenderingHints.VALUE_INTERPOLATION_BILINEAR);
         g.drawImage(p, 0, 0, big.getWidth(), big.getHeight(), null);
         g.dispose();
-        double[] a = Biped.joints(fit.rig()), b = Biped.joints(BipedFit.fit(big).rig());
+        return big;
+    }
+
+    private static void assertTwiceTheJointsAtTwiceTheSize(String name, BufferedImage p, FitResult fit) {
+        double[] a = Biped.joints(fit.rig()), b = Biped.joints(BipedFit.fit(twice(p)).rig());
         for (int j = 0; j < Biped.JOINT_COUNT; j++) {
             double d = Math.hypot(b[2 * j] - 2 * a[2 * j], b[2 * j + 1] - 2 * a[2 * j + 1]);
             assertTrue(d <= 2, name + " at 2x: " + Biped.JOINTS.get(j) + " off by " + d + " px");
