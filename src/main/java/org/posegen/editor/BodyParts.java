@@ -27,7 +27,9 @@ import org.posegen.scene.RiggedCharacter;
  * PartCutter} whenever the parts are on and what they derive from changed (picture, rig, settings,
  * edited labels, the binding's weights): meanwhile {@link #cutting()} is true, the view keeps
  * showing the last parted character while it is of the same picture and rig (else the one canvas),
- * and {@link #map()} is null until the automatic map of the picture and rig is known. A result made
+ * and {@link #map()} is null until the automatic map of the picture and rig is known. A character
+ * cut lately for the same inputs (an undo or redo of a part edit, of the parts setting or of the
+ * weights) is shown at once instead of being cut again. A result made
  * for an older state of the document is never installed; a failure becomes the session's notice.
  * Reached through {@link EditorSession#parts()}; confined to the editor's thread like the session.
  */
@@ -166,9 +168,28 @@ public final class BodyParts implements AutoCloseable {
         RiggedCharacter c = in.character();
         PartCutter.Job job = new PartCutter.Job(in.key(), in.sigma(), edited == null ? null : edited.clone(),
                 c == null ? null : c.settings(), c == null ? null : c.mesh(), c == null ? null : c.weights().copy());
+        PartCutter.Result known = cutter.cachedCut(job);
+        if (known != null) { // cut before for the same inputs (an undo, a redo): shown at once
+            cutter.cancel();
+            requested = null;
+            parted = known.parted();
+            partedFor = in;
+            changed();
+            return;
+        }
         requested = in;
         cutter.request(job, painted ? PAINT_DELAY_MILLIS : 0, r -> installed(in, r), e -> failed(in, e));
         session.fire(Change.PARTS);
+    }
+
+    /** How many parted characters have been cut in the background (for tests: an undo cuts none). */
+    int cutsMade() {
+        return cutter.cutsMade();
+    }
+
+    /** How many automatic part maps have been computed (for tests). */
+    int mapsMade() {
+        return cutter.mapsMade();
     }
 
     private void installed(Inputs in, PartCutter.Result r) {

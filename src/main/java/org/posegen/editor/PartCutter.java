@@ -24,7 +24,9 @@ import org.posegen.skinning.Weights;
  * for a 2048 x 2048 picture). Results are handed to the editor's thread. One request at a time: a
  * new one replaces the one pending, whose result and failure are then dropped (its automatic map is
  * still kept). The automatic maps of the last few pictures and rigs are kept, so undo and redo of a
- * rig change or of the parts setting need no new map.
+ * rig change or of the parts setting need no new map, and so are the last few parted characters, by
+ * what they were cut from ({@link #cachedCut}), so undo and redo of a part edit, of the parts setting
+ * or of a weight change need no new cut.
  *
  * <p>Threads: the worker reads only what a {@link Job} holds (pictures, rigs, meshes and settings
  * are not changed once made; the job's weights and labels are copies), and builds the parted
@@ -55,6 +57,41 @@ final class PartCutter implements AutoCloseable {
     record MapKey(PartKey key, double sigma) {
     }
 
+    /**
+     * What a parted character is cut from, by content: the automatic map's key, the labels edited by
+     * hand, the settings, the mesh (by identity) and the weights' values; so an undo that brings back
+     * the same labels, setting or weights finds the character cut for them before.
+     */
+    private static final class CutKey {
+        private final MapKey map;
+        private final short[] edited;
+        private final BindSettings settings;
+        private final CanvasMesh mesh;
+        private final float[] weights;
+        private final int hash;
+
+        CutKey(Job job) {
+            map = job.mapKey();
+            edited = job.edited();
+            settings = job.settings();
+            mesh = job.mesh();
+            weights = job.weights().values();
+            hash = ((map.hashCode() * 31 + java.util.Arrays.hashCode(edited)) * 31 + settings.hashCode()) * 31
+                    + System.identityHashCode(mesh) * 17 + java.util.Arrays.hashCode(weights);
+        }
+
+        @Override
+        public boolean equals(Object o) {
+            return o instanceof CutKey k && k.hash == hash && k.mesh == mesh && k.map.equals(map) && k.settings.equals(settings)
+                    && java.util.Arrays.equals(k.edited, edited) && java.util.Arrays.equals(k.weights, weights);
+        }
+
+        @Override
+        public int hashCode() {
+            return hash;
+        }
+    }
+
     private final NewestRequestWorker worker;
     private final Map<MapKey, PartMap> maps = new LinkedHashMap<>(8, 0.75f, true) {
         @Override
@@ -62,7 +99,15 @@ final class PartCutter implements AutoCloseable {
             return size() > CACHE_SIZE;
         }
     };
+    private final Map<CutKey, Result> cuts = new LinkedHashMap<>(8, 0.75f, true) {
+        @Override
+        protected boolean removeEldestEntry(Map.Entry<CutKey, Result> eldest) {
+            return size() > CACHE_SIZE;
+        }
+    };
     private long lastMillis = -1;
+    private int cutsMade;
+    private final java.util.concurrent.atomic.AtomicInteger mapsMade = new java.util.concurrent.atomic.AtomicInteger();
 
     /** @param editorThread queues results for the editor's thread ({@code SwingUtilities::invokeLater}) */
     PartCutter(Executor editorThread) {
@@ -85,6 +130,29 @@ final class PartCutter implements AutoCloseable {
         return m;
     }
 
+    /**
+     * What a job to cut the character makes, if one with the same inputs was made lately (its
+     * automatic map is kept again), else null: undo and redo of a part edit, of the parts setting or
+     * of a weight change find the parted character at once instead of cutting it again.
+     */
+    Result cachedCut(Job job) {
+        Result r = job.weights() == null ? null : cuts.get(new CutKey(job));
+        if (r != null) {
+            maps.putIfAbsent(job.mapKey(), r.auto());
+        }
+        return r;
+    }
+
+    /** How many parted characters the worker has cut (for tests: an undo cuts none). */
+    int cutsMade() {
+        return cutsMade;
+    }
+
+    /** How many automatic part maps have been computed (for tests). */
+    int mapsMade() {
+        return mapsMade.get();
+    }
+
     /** True while a request is scheduled or running. */
     boolean isBusy() {
         return worker.isBusy();
@@ -102,8 +170,13 @@ final class PartCutter implements AutoCloseable {
      */
     void request(Job job, long delayMillis, Consumer<Result> done, Consumer<RuntimeException> failed) {
         PartMap known = maps.get(job.mapKey());
-        worker.request(delayMillis, () -> compute(job, known), (r, ms) -> maps.putIfAbsent(job.mapKey(), r.auto()),
-                (r, ms) -> {
+        worker.request(delayMillis, () -> compute(job, known), (r, ms) -> {
+            maps.putIfAbsent(job.mapKey(), r.auto());
+            if (r.parted() != null) {
+                cutsMade++;
+                cuts.put(new CutKey(job), r);
+            }
+        }, (r, ms) -> {
                     lastMillis = ms;
                     done.accept(r);
                 }, failed);
@@ -114,13 +187,14 @@ final class PartCutter implements AutoCloseable {
         worker.cancel();
     }
 
-    /** Drops the kept maps (a new document). */
+    /** Drops the kept maps and parted characters (a new document). */
     void clearCache() {
         maps.clear();
+        cuts.clear();
     }
 
     /** What {@code job} makes; {@code known} is its automatic map if it was at hand, else null. Any thread. */
-    static Result compute(Job job, PartMap known) {
+    Result compute(Job job, PartMap known) {
         PartMap auto = known != null ? known : autoMap(job.key(), job.sigma());
         PartMap map = job.edited() == null ? auto : auto.relabelled(job.edited());
         PartedCharacter parted = null;
@@ -131,7 +205,12 @@ final class PartCutter implements AutoCloseable {
         return new Result(auto, map, parted);
     }
 
-    private static PartMap autoMap(PartKey key, double sigma) {
+    private PartMap autoMap(PartKey key, double sigma) {
+        mapsMade.incrementAndGet();
+        return PartCutter.automatic(key, sigma);
+    }
+
+    private static PartMap automatic(PartKey key, double sigma) {
         BufferedImage p = key.picture();
         int w = p.getWidth(), h = p.getHeight();
         return PartMapper.compute(p.getRGB(0, 0, w, h, null, 0, w), w, h, PartGroups.of(key.rig()), sigma);

@@ -84,7 +84,7 @@ final class PartAtlas {
                 continue;
             }
             int[] b = box[p];
-            BufferedImage crop = pc.texture(p).getSubimage(b[0], b[1], b[2], b[3]);
+            BufferedImage crop = pc.texture(p).getSubimage(b[0] - pc.textureX(p), b[1] - pc.textureY(p), b[2], b[3]);
             BufferedImage bled = ExportTexture.bled(crop);
             page.setRGB(ox[p] + b[0], oy[p] + b[1], b[2], b[3], bled.getRGB(0, 0, b[2], b[3], null, 0, b[2]), 0, b[2]);
         }

@@ -19,6 +19,9 @@ import java.util.List;
  * into any part in front of it, so the seam between neighbours never shows the background. The
  * hidden pixels keep the picture's alpha, so a part never reaches outside the picture's silhouette,
  * and lie behind the parts that cover them, so the rest pose shows the picture unchanged.
+ *
+ * <p>Each texture covers only its part's box (the box of its own and its hidden pixels), so the
+ * layers take memory and time in proportion to the parts' areas, not to parts x picture. Immutable.
  */
 public final class PartLayers {
     /** Width of the ring a part extends under the parts in front of it, in pixels. */
@@ -26,12 +29,14 @@ public final class PartLayers {
 
     private final int width;
     private final int height;
+    private final int[][] boxes; // per part {x, y, width, height} of its texture in picture pixels
     private final int[][] textures;
     private final BitSet[] hidden;
 
-    private PartLayers(int width, int height, int[][] textures, BitSet[] hidden) {
+    private PartLayers(int width, int height, int[][] boxes, int[][] textures, BitSet[] hidden) {
         this.width = width;
         this.height = height;
+        this.boxes = boxes;
         this.textures = textures;
         this.hidden = hidden;
     }
@@ -55,6 +60,7 @@ public final class PartLayers {
             maxAlpha = Math.max(maxAlpha, c >>> 24);
         }
         int[][] tex = new int[n][];
+        int[][] texBox = new int[n][];
         BitSet[] hid = new BitSet[n];
         int[][] box = boxes(label, w, h, n);
         boolean[] clear = new boolean[w * h];
@@ -68,22 +74,15 @@ public final class PartLayers {
         }
         for (int p = 0; p < n; p++) {
             hid[p] = new BitSet();
-            tex[p] = new int[w * h];
-        }
-        for (int i = 0; i < label.length; i++) {
-            if (label[i] >= 0) {
-                tex[label[i]][i] = argb[i];
-            }
-        }
-        for (int p = 0; p < n; p++) {
             if (box[p] == null) {
+                tex[p] = new int[0];
+                texBox[p] = new int[]{0, 0, 0, 0};
                 continue;
             }
-            BitSet hp = hid[p];
+            BitSet hp = new BitSet(); // picture pixel indices, while the part's box is not known
             hull(label, w, (short) p, box[p], groups, maxAlpha, argb, hp);
             nearer(label, w, h, (short) p, box[p], groups, maxAlpha, argb, toClear, reachMax, hp);
             ring(label, w, h, (short) p, box[p], groups, maxAlpha, argb, hp);
-            int[] t = tex[p];
             int x0 = box[p][0], y0 = box[p][1], x1 = box[p][2], y1 = box[p][3];
             for (int i = hp.nextSetBit(0); i >= 0; i = hp.nextSetBit(i + 1)) {
                 int x = i % w, y = i / w;
@@ -92,10 +91,21 @@ public final class PartLayers {
                 x1 = Math.max(x1, x);
                 y1 = Math.max(y1, y);
             }
+            int bw = x1 - x0 + 1, bh = y1 - y0 + 1;
+            int[] t = new int[bw * bh];
+            tex[p] = t;
+            texBox[p] = new int[]{x0, y0, bw, bh};
+            for (int y = box[p][1]; y <= box[p][3]; y++) {
+                for (int x = box[p][0]; x <= box[p][2]; x++) {
+                    int i = y * w + x;
+                    if (label[i] == p) {
+                        t[(y - y0) * bw + x - x0] = argb[i];
+                    }
+                }
+            }
             if (hp.isEmpty()) {
                 continue;
             }
-            int bw = x1 - x0 + 1, bh = y1 - y0 + 1;
             int[] rgb = new int[bw * bh];
             boolean[] seen = new boolean[bw * bh];
             boolean[] known = new boolean[bw * bh];
@@ -126,11 +136,12 @@ public final class PartLayers {
             }
             fill.fill(rgb, seen, known, wanted, bw, bh);
             for (int i = hp.nextSetBit(0); i >= 0; i = hp.nextSetBit(i + 1)) {
-                int x = i % w, y = i / w;
-                t[i] = (argb[i] & 0xFF000000) | rgb[(y - y0) * bw + x - x0];
+                int j = (i / w - y0) * bw + i % w - x0;
+                t[j] = (argb[i] & 0xFF000000) | rgb[j];
+                hid[p].set(j);
             }
         }
-        return new PartLayers(w, h, tex, hid);
+        return new PartLayers(w, h, texBox, tex, hid);
     }
 
     /** Per part the box {x0, y0, x1, y1} (inclusive) of its own pixels, null for an empty part. */
@@ -330,13 +341,54 @@ public final class PartLayers {
         return height;
     }
 
-    /** Part p's texture, straight ARGB row by row over the whole picture; shared, do not modify. */
+    /** Left edge of part p's texture box, in picture pixels. */
+    public int boxX(int p) {
+        return boxes[p][0];
+    }
+
+    /** Top edge of part p's texture box, in picture pixels. */
+    public int boxY(int p) {
+        return boxes[p][1];
+    }
+
+    /** Width of part p's texture box in pixels (0 for a part with no pixel). */
+    public int boxWidth(int p) {
+        return boxes[p][2];
+    }
+
+    /** Height of part p's texture box in pixels (0 for a part with no pixel). */
+    public int boxHeight(int p) {
+        return boxes[p][3];
+    }
+
+    /**
+     * Part p's texture over its box (the box of its own and its hidden pixels), straight ARGB row by
+     * row, {@code boxWidth(p) * boxHeight(p)} values; transparent outside the box. Shared, do not modify.
+     */
     public int[] texture(int p) {
         return textures[p];
     }
 
-    /** The pixels part p shows that the picture gave to parts in front of it (filled by inpainting); shared. */
+    /** Part p's texture at picture pixel (x, y): its own or filled colour, 0 (transparent) where it shows nothing. */
+    public int pixel(int p, int x, int y) {
+        int[] b = boxes[p];
+        int bx = x - b[0], by = y - b[1];
+        return bx < 0 || by < 0 || bx >= b[2] || by >= b[3] ? 0 : textures[p][by * b[2] + bx];
+    }
+
+    /**
+     * The pixels part p shows that the picture gave to parts in front of it (filled by inpainting),
+     * indexed as {@link #texture(int)}: picture pixel (x, y) is bit {@code (y - boxY(p)) * boxWidth(p)
+     * + x - boxX(p)}. Shared, do not modify.
+     */
     public BitSet hidden(int p) {
         return hidden[p];
+    }
+
+    /** Whether part p shows picture pixel (x, y) filled, under a part in front of it. */
+    public boolean isHidden(int p, int x, int y) {
+        int[] b = boxes[p];
+        int bx = x - b[0], by = y - b[1];
+        return bx >= 0 && by >= 0 && bx < b[2] && by < b[3] && hidden[p].get(by * b[2] + bx);
     }
 }

@@ -15,7 +15,8 @@ import org.posegen.skinning.Weights;
 /**
  * A bound character cut into parts: one canvas mesh per part over the part's own texture (its
  * pixels plus what it hides under the parts in front of it, see {@link PartLayers}), so the arm's
- * triangles share no vertex with the torso's. Each part's vertices are skinned by the character's
+ * triangles share no vertex with the torso's. A part's mesh is the picture's grid over the part's
+ * box, its texture cropped to that box: memory and time grow with the parts' areas. Each part's vertices are skinned by the character's
  * weights restricted to the part's own bones, plus, near a joint, the bones of the part on the other
  * side of it by the joint's {@link PartMap#bandShare band share}: moving the arm cannot move the
  * torso away from the shoulder, while a shoulder or an elbow still blends, both sides of the joint
@@ -25,6 +26,11 @@ import org.posegen.skinning.Weights;
  * <p>Poses are set on the character's skeleton; {@link #deform()} moves every part. Not thread-safe.
  */
 public final class PartedCharacter {
+    /**
+     * Part textures start at picture pixels that are multiples of this: the first four mipmap
+     * levels of a part's texture then average the same pixels as those of the whole picture.
+     */
+    public static final int TEXTURE_ALIGN = 16;
     private final RiggedCharacter character;
     private final PartMap map;
     private final PartLayers layers;
@@ -35,6 +41,8 @@ public final class PartedCharacter {
     private final float[][] positions;
     private final int[][] triangleOrders;
     private final BufferedImage[] textures;
+    private final int[] textureX;
+    private final int[] textureY;
 
     private PartedCharacter(RiggedCharacter c, PartMap map, PartLayers layers) {
         this.character = c;
@@ -48,6 +56,8 @@ public final class PartedCharacter {
         positions = new float[n][];
         triangleOrders = new int[n][];
         textures = new BufferedImage[n];
+        textureX = new int[n];
+        textureY = new int[n];
         CanvasMesh full = c.mesh();
         int w = map.width(), h = map.height();
         int[] fullVertexOfGrid = new int[(full.columns() + 1) * (full.rows() + 1)];
@@ -58,24 +68,55 @@ public final class PartedCharacter {
         }
         for (int p = 0; p < n; p++) {
             int[] tex = layers.texture(p);
-            byte[] alpha = new byte[w * h];
-            boolean any = false;
+            int bw = layers.boxWidth(p), bh = layers.boxHeight(p);
+            byte[] alpha = new byte[tex.length];
             for (int i = 0; i < alpha.length; i++) {
                 alpha[i] = (byte) (tex[i] >>> 24);
-                any |= alpha[i] != 0;
             }
-            CanvasMesh m = CanvasBuilder.build(w, h, full.columns(), full.rows(), any ? alpha : new byte[w * h]);
+            CanvasMesh m = CanvasBuilder.build(w, h, full.columns(), full.rows(), alpha, layers.boxX(p), layers.boxY(p), bw, bh);
             meshes[p] = m;
             positions[p] = m.restPositions().clone();
             weights[p] = partWeights(p, m, fullVertexOfGrid);
             influences[p] = Influences.of(weights[p]);
             deformers[p] = new Deformer(c.rig().boneCount(), c.settings().blend());
             triangleOrders[p] = DrawOrder.triangleOrder(m.triangles(), weights[p], c.rig());
-            BufferedImage img = new BufferedImage(w, h, BufferedImage.TYPE_INT_ARGB);
-            img.setRGB(0, 0, w, h, tex, 0, w);
-            textures[p] = img;
+            textures[p] = crop(p, m, w, h);
         }
         deform();
+    }
+
+    /**
+     * Part p's texture cropped to the box of its mesh grown by one pixel (what the texture filter
+     * reads), its corner moved out to a multiple of {@link #TEXTURE_ALIGN} pixels (so the first
+     * mipmap levels average the same pixels as the whole picture's) and kept within the picture;
+     * 1 x 1 transparent for a part with no triangle. Sets the texture's place.
+     */
+    private BufferedImage crop(int p, CanvasMesh m, int w, int h) {
+        if (m.triangleCount() == 0) {
+            return new BufferedImage(1, 1, BufferedImage.TYPE_INT_ARGB);
+        }
+        double[] r = org.posegen.math.Bounds.of(m.restPositions());
+        int x0 = Math.max(0, (int) Math.floor(r[0]) - 1) / TEXTURE_ALIGN * TEXTURE_ALIGN;
+        int y0 = Math.max(0, (int) Math.floor(r[1]) - 1) / TEXTURE_ALIGN * TEXTURE_ALIGN;
+        int x1 = Math.min(w, ceilAligned((int) Math.ceil(r[2]) + 1)), y1 = Math.min(h, ceilAligned((int) Math.ceil(r[3]) + 1));
+        int cw = x1 - x0, ch = y1 - y0;
+        int[] px = new int[cw * ch];
+        int bx = layers.boxX(p), by = layers.boxY(p), bw = layers.boxWidth(p), bh = layers.boxHeight(p);
+        int[] tex = layers.texture(p);
+        for (int y = Math.max(by, y0); y < Math.min(by + bh, y1); y++) {
+            for (int x = Math.max(bx, x0); x < Math.min(bx + bw, x1); x++) {
+                px[(y - y0) * cw + x - x0] = tex[(y - by) * bw + x - bx];
+            }
+        }
+        BufferedImage img = new BufferedImage(cw, ch, BufferedImage.TYPE_INT_ARGB);
+        img.setRGB(0, 0, cw, ch, px, 0, cw);
+        textureX[p] = x0;
+        textureY[p] = y0;
+        return img;
+    }
+
+    private static int ceilAligned(int v) {
+        return (v + TEXTURE_ALIGN - 1) / TEXTURE_ALIGN * TEXTURE_ALIGN;
     }
 
     /** Cuts a bound character into its automatic parts. */
@@ -204,9 +245,23 @@ public final class PartedCharacter {
         return weights[p];
     }
 
-    /** Part p's texture: its own pixels and its inpainted hidden pixels, transparent elsewhere. */
+    /**
+     * Part p's texture: its own pixels and its inpainted hidden pixels, transparent elsewhere,
+     * cropped to the box its mesh covers (plus a pixel): its pixel (0, 0) is picture pixel
+     * ({@link #textureX(int)}, {@link #textureY(int)}). TYPE_INT_ARGB, straight alpha; shared, do not modify.
+     */
     public BufferedImage texture(int p) {
         return textures[p];
+    }
+
+    /** The picture x of part p's texture's left column. */
+    public int textureX(int p) {
+        return textureX[p];
+    }
+
+    /** The picture y of part p's texture's top row. */
+    public int textureY(int p) {
+        return textureY[p];
     }
 
     /** Part p's triangles in its bones' draw order (for the renderer's setTriangleOrder). */

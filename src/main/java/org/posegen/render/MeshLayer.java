@@ -89,6 +89,18 @@ public final class MeshLayer {
     }
 
     /**
+     * Like {@link #setPicture(GL, BufferedImage)} for a picture of part of the one the mesh's uvs
+     * cover (a body part's texture cropped to its box): its pixel (0, 0) is picture pixel ({@code x},
+     * {@code y}) of a {@code pictureWidth x pictureHeight} picture. Drawn, it shows the same pixels
+     * as the whole picture with transparent pixels around the crop would.
+     */
+    public void setPicture(GL gl, BufferedImage picture, int x, int y, int pictureWidth, int pictureHeight) {
+        requireLive();
+        ownTexture.upload(gl.getGL3(), picture, x, y, pictureWidth, pictureHeight);
+        texture = ownTexture;
+    }
+
+    /**
      * Draws with {@code other}'s texture (as it is now and after later uploads to it) instead of
      * uploading the same picture again, e.g. for onion skins of the main layer. No GL call.
      */

@@ -47,6 +47,8 @@ public final class OffscreenRenderer implements AutoCloseable {
     private int currentVertexCount = -1;
     private int currentTriangleCount = -1;
     private BufferedImage currentPicture;
+    private int currentPictureX = -1; // -1: the whole picture
+    private int currentPictureY;
     private int[] triangleOrder;
     private boolean triangleOrderDirty;
     private boolean closed;
@@ -163,9 +165,22 @@ public final class OffscreenRenderer implements AutoCloseable {
      * view's top-left corner is the output's. Otherwise as
      * {@link #render(CanvasMesh, float[], BufferedImage, RenderStyle, double, BufferedImage)}.
      */
-    public synchronized BufferedImage render(CanvasMesh mesh, float[] positions, BufferedImage picture, RenderStyle style,
-                                             double scale, double viewX, double viewY, double viewWidth,
-                                             double viewHeight, BufferedImage reuse) {
+    public BufferedImage render(CanvasMesh mesh, float[] positions, BufferedImage picture, RenderStyle style,
+                                double scale, double viewX, double viewY, double viewWidth,
+                                double viewHeight, BufferedImage reuse) {
+        return render(mesh, positions, picture, -1, 0, style, scale, viewX, viewY, viewWidth, viewHeight, reuse);
+    }
+
+    /**
+     * Like {@link #render(CanvasMesh, float[], BufferedImage, RenderStyle, double, double, double,
+     * double, double, BufferedImage)} with a picture of part of the mesh's picture (a body part's
+     * texture cropped to its box), whose pixel (0, 0) is the mesh's picture pixel ({@code pictureX},
+     * {@code pictureY}); it renders the pixels the whole picture, transparent around the crop, would.
+     * A {@code pictureX} of -1 takes the picture as the whole one.
+     */
+    public synchronized BufferedImage render(CanvasMesh mesh, float[] positions, BufferedImage picture, int pictureX,
+                                             int pictureY, RenderStyle style, double scale, double viewX, double viewY,
+                                             double viewWidth, double viewHeight, BufferedImage reuse) {
         requireOpen();
         if (mesh == null) {
             throw new IllegalArgumentException("mesh must not be null");
@@ -214,9 +229,15 @@ public final class OffscreenRenderer implements AutoCloseable {
                 triangleOrderDirty = false; // an invalid order throws here once and is dropped
                 scene.setTriangleOrder(gl, triangleOrder);
             }
-            if (picture != currentPicture) {
-                scene.setPicture(gl, picture);
+            if (picture != currentPicture || pictureX != currentPictureX || pictureY != currentPictureY) {
+                if (picture != null && pictureX >= 0) {
+                    scene.mainLayer().setPicture(gl, picture, pictureX, pictureY, mesh.pictureWidth(), mesh.pictureHeight());
+                } else {
+                    scene.setPicture(gl, picture);
+                }
                 currentPicture = picture;
+                currentPictureX = pictureX;
+                currentPictureY = pictureY;
             }
             bindTarget(gl, width, height);
             gl.glViewport(0, 0, width, height);

@@ -48,8 +48,8 @@ public final class PartsRender {
                 continue;
             }
             r.setTriangleOrder(pc.triangleOrder(p));
-            BufferedImage img = r.render(pc.mesh(p), pc.positions(p), pc.texture(p), p == last ? base : under, scale,
-                    viewX, viewY, viewWidth, viewHeight, null);
+            BufferedImage img = r.render(pc.mesh(p), pc.positions(p), pc.texture(p), pc.textureX(p), pc.textureY(p),
+                    p == last ? base : under, scale, viewX, viewY, viewWidth, viewHeight, null);
             if (out == null) {
                 out = img;
                 g = out.createGraphics();

@@ -49,6 +49,8 @@ public final class SceneRenderer {
     private int pictureProjectionLocation;
     private int pictureOpacityLocation;
     private int pictureTintLocation;
+    private int pictureBoxLocation;
+    private int pictureSizeLocation;
     private int colorProjectionLocation;
     private MeshLayer main;
     private MeshLayer[] layers = new MeshLayer[4];
@@ -90,6 +92,8 @@ public final class SceneRenderer {
             pictureProjectionLocation = pictureProgram.uniform(gl3, "uProjection");
             pictureOpacityLocation = pictureProgram.uniform(gl3, "uOpacity");
             pictureTintLocation = pictureProgram.uniform(gl3, "uTint");
+            pictureBoxLocation = pictureProgram.uniform(gl3, "uTexBox");
+            pictureSizeLocation = pictureProgram.uniform(gl3, "uPictureSize");
             colorProjectionLocation = colorProgram.uniform(gl3, "uProjection");
             pictureProgram.use(gl3);
             gl3.glUniform1i(pictureProgram.uniform(gl3, "uPicture"), 0); // texture unit 0
@@ -324,6 +328,9 @@ public final class SceneRenderer {
                 gl3.glUniform1f(pictureOpacityLocation, opacity);
                 float[] t = layer.tintRgba();
                 gl3.glUniform4f(pictureTintLocation, t[0], t[1], t[2], t[3]);
+                float[] place = layer.texture().place();
+                gl3.glUniform4f(pictureBoxLocation, place[0], place[1], place[2], place[3]);
+                gl3.glUniform2f(pictureSizeLocation, place[4], place[5]);
                 layer.texture().bind(gl3);
                 layer.buffers().drawTriangles(gl3);
             }

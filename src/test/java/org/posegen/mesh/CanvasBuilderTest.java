@@ -146,6 +146,33 @@ class CanvasBuilderTest {
     }
 
     @Test
+    void aMaskOverABoxMeshesAsTheWholePicturesMaskTransparentOutsideIt() {
+        java.util.Random random = new java.util.Random(7);
+        for (int trial = 0; trial < 40; trial++) {
+            int w = 20 + random.nextInt(200), h = 20 + random.nextInt(200);
+            int columns = 1 + random.nextInt(Math.max(1, w / 3)), rows = 1 + random.nextInt(Math.max(1, h / 3));
+            int bx = random.nextInt(w), by = random.nextInt(h);
+            int bw = random.nextInt(w - bx + 1), bh = random.nextInt(h - by + 1);
+            byte[] box = new byte[bw * bh], whole = new byte[w * h];
+            for (int y = 0; y < bh; y++) {
+                for (int x = 0; x < bw; x++) {
+                    if (random.nextInt(9) == 0) { // sparse, so some squares are dropped and others kept
+                        box[y * bw + x] = (byte) (1 + random.nextInt(255));
+                        whole[(by + y) * w + bx + x] = box[y * bw + x];
+                    }
+                }
+            }
+            CanvasMesh a = CanvasBuilder.build(w, h, columns, rows, whole);
+            CanvasMesh b = CanvasBuilder.build(w, h, columns, rows, box, bx, by, bw, bh);
+            String what = w + "x" + h + " grid " + columns + "x" + rows + " box " + bw + "x" + bh + " at " + bx + "," + by;
+            assertTrue(java.util.Arrays.equals(a.restPositions(), b.restPositions()), what + ": positions");
+            assertTrue(java.util.Arrays.equals(a.uvs(), b.uvs()), what + ": uvs");
+            assertTrue(java.util.Arrays.equals(a.triangles(), b.triangles()), what + ": triangles");
+            assertTrue(java.util.Arrays.equals(a.gridIndex(), b.gridIndex()), what + ": grid indices");
+        }
+    }
+
+    @Test
     void badArgumentsAreRefused() {
         assertThrows(IllegalArgumentException.class, () -> CanvasBuilder.build(0, 10, 1, 1, null));
         assertThrows(IllegalArgumentException.class, () -> CanvasBuilder.build(10, 10, 0, 1, null));

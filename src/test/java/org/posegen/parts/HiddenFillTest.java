@@ -17,12 +17,12 @@ class HiddenFillTest {
     /** Mean largest-channel difference from the torso drawn alone over the torso pixels the right arm hid. */
     private static double uncoveredError(HangingArmFigure f, PartMap map, PartLayers layers) {
         int torso = map.groups().partOf(f.rig.indexOf("spine"));
-        BitSet hidden = layers.hidden(torso);
         double sum = 0;
         int n = 0;
-        for (int i = hidden.nextSetBit(0); i >= 0; i = hidden.nextSetBit(i + 1)) {
-            if (f.torso[i] && f.armR[i]) {
-                sum += ArmRaise.maxChannelDiff(layers.texture(torso)[i], f.torsoAlone.getRGB(i % f.width, i / f.width));
+        for (int i = 0; i < f.torso.length; i++) {
+            int x = i % f.width, y = i / f.width;
+            if (layers.isHidden(torso, x, y) && f.torso[i] && f.armR[i]) {
+                sum += ArmRaise.maxChannelDiff(layers.pixel(torso, x, y), f.torsoAlone.getRGB(x, y));
                 n++;
             }
         }
@@ -93,7 +93,7 @@ class HiddenFillTest {
         while (band < 15 && bands[band] < 0.01 * n) {
             band++;
         }
-        BitSet hidden = layers.hidden(p);
+        BitSet hidden = layers.hidden(p); // indexed over the part's texture box, as its texture
         int dark = 0;
         for (int i = hidden.nextSetBit(0); i >= 0; i = hidden.nextSetBit(i + 1)) {
             dark += luminance(layers.texture(p)[i]) < 16 * band ? 1 : 0;

@@ -4,7 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
-import java.util.BitSet;
 import java.util.HashMap;
 import java.util.Map;
 
@@ -95,23 +94,23 @@ class PartedCharacterTest {
             }
         }
         long hiddenTotal = 0;
+        PartLayers layers = pc.layers();
         for (int p = 0; p < pc.partCount(); p++) {
-            int[] tex = pc.layers().texture(p);
-            BitSet hidden = pc.layers().hidden(p);
-            hiddenTotal += hidden.cardinality();
-            for (int i = 0; i < tex.length; i++) {
+            hiddenTotal += layers.hidden(p).cardinality();
+            for (int i = 0; i < w * map.height(); i++) {
                 int x = i % w, y = i / w;
                 int own = map.partAt(x, y);
                 int pa = pic.getRGB(x, y) >>> 24;
-                if (hidden.get(i)) {
+                int texel = layers.pixel(p, x, y);
+                if (layers.isHidden(p, x, y)) {
                     assertTrue(own >= 0 && own != p && map.groups().drawRank(own) > map.groups().drawRank(p),
                             "part " + p + " fills " + x + "," + y + " which is not under a part in front of it");
                     assertEquals(maxAlpha, pa, "fill at a pixel the picture does not show fully opaque");
-                    assertEquals(pa, tex[i] >>> 24);
+                    assertEquals(pa, texel >>> 24);
                 } else if (own == p) {
-                    assertEquals(pic.getRGB(x, y), tex[i], "own pixel changed");
+                    assertEquals(pic.getRGB(x, y), texel, "own pixel changed");
                 } else {
-                    assertEquals(0, tex[i] >>> 24, "part " + p + " shows " + x + "," + y + " outside its silhouette");
+                    assertEquals(0, texel >>> 24, "part " + p + " shows " + x + "," + y + " outside its silhouette");
                 }
             }
         }
@@ -123,12 +122,11 @@ class PartedCharacterTest {
     void theTorsoContinuesUnderTheHangingArm(int variant) {
         HangingArmFigure f = HangingArmFigure.draw(variant);
         PartedCharacter pc = PartedCharacter.of(PartMapTest.figure(f));
-        BitSet hidden = pc.layers().hidden(0);
         int covered = 0, filled = 0;
         for (int i = 0; i < f.torso.length; i++) {
             if (f.torso[i] && f.armR[i] && (f.picture.getRGB(i % f.width, i / f.width) >>> 24) == 255) {
                 covered++;
-                filled += hidden.get(i) ? 1 : 0;
+                filled += pc.layers().isHidden(0, i % f.width, i / f.width) ? 1 : 0;
             }
         }
         assertTrue(covered > 500);

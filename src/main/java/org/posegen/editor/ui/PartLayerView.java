@@ -25,9 +25,9 @@ import org.posegen.render.SceneRenderer;
  * wireframe and the weight heat map are each part's own: its mesh, and its weights (the character's
  * restricted to the part's bones and its joints' bands), so the user sees how each part is skinned.
  *
- * <p>New parts are uploaded {@link #PARTS_PER_FRAME} parts a frame into layers of their own (a
- * part's texture is the whole picture's size: uploading all of them at once held the editor's
- * thread for over a second), while the parts drawn before stay on screen if they are of the same
+ * <p>New parts are uploaded {@link #PARTS_PER_FRAME} parts a frame into layers of their own (when
+ * a part's texture was the whole picture's size, uploading all of them at once held the editor's
+ * thread for over a second; now each is cropped to its part's box), while the parts drawn before stay on screen if they are of the same
  * rig, else the main layer; {@link #uploading()} asks for the next frame. Fit mode hides the part
  * layers and keeps them, so going back to pose mode uploads nothing. Per frame it deforms the parts
  * and updates their positions (the heat maps are made again only for new parts or another bone).
@@ -124,7 +124,7 @@ final class PartLayerView {
             int p = comingDone;
             next[p].setMesh(gl, pc.mesh(p));
             next[p].setTriangleOrder(gl, pc.triangleOrder(p));
-            next[p].setPicture(gl, pc.texture(p));
+            next[p].setPicture(gl, pc.texture(p), pc.textureX(p), pc.textureY(p), pc.map().width(), pc.map().height());
             next[p].drawOrder(1 + pc.map().groups().drawRank(p));
         }
         if (comingDone == n) {
