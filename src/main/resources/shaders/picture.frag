@@ -1,5 +1,10 @@
 #version 150
+#ifdef GL_ARB_gpu_shader5
 #extension GL_ARB_gpu_shader5 : enable
+#define PRECISE precise
+#else
+#define PRECISE
+#endif
 // The texture holds premultiplied alpha, so linear filtering never mixes in the colour of
 // transparent texels; blending is glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA).
 
@@ -15,8 +20,8 @@ in vec2 vUv;
 out vec4 fragColor;
 
 void main() {
-    precise vec2 t = vUv * uPictureSize; // rounded as the sampler rounds the whole picture's coordinates
-    precise vec2 uv = (t - uTexBox.xy) / uTexBox.zw;
+    PRECISE vec2 t = vUv * uPictureSize; // rounded as the sampler rounds the whole picture's coordinates (no fused multiply-add)
+    PRECISE vec2 uv = (t - uTexBox.xy) / uTexBox.zw;
     vec4 c = texture(uPicture, uTexBox.z > 0.0 ? uv : vUv);
     c.rgb = mix(c.rgb, uTint.rgb * c.a, uTint.a); // premultiplied: the tint scaled by the texel's alpha
     fragColor = c * uOpacity;
