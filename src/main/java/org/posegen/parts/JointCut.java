@@ -211,9 +211,15 @@ final class JointCut {
                 }
             }
         }
+        // a cell moves at most once: where neither part's inside is near (an arm thinner than the
+        // outline band), cells would otherwise pass from one side to the other for ever
+        boolean[] moved = new boolean[n];
         for (boolean changed = true; changed; ) {
             changed = false;
             for (int k = 0; k < n; k++) {
+                if (moved[k]) {
+                    continue;
+                }
                 int x = candidates[k] % lw, y = candidates[k] / lw, c = g.index(x0 + x, y0 + y);
                 short own = label[c], other = (short) (own == 0 ? p : 0);
                 boolean next = false;
@@ -222,6 +228,7 @@ final class JointCut {
                 }
                 if (next && !nearInside(g, label, near, ew, eh, x0 - r, y0 - r, x + r, y + r, r, own)) {
                     label[c] = other;
+                    moved[k] = true;
                     changed = true;
                 }
             }
