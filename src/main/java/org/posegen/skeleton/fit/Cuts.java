@@ -35,6 +35,8 @@ final class Cuts {
         /** The elbow's row of a forearm found over the body, by side (NaN: none): the cut along the body ends there. */
         final double[] elbowOver = {Double.NaN, Double.NaN};
         boolean legs;
+        /** The row the legs' cut starts from going up (where they part, or their feet): below it the silhouette shows them apart. */
+        double legsFrom = Double.NaN;
         /** The hips' row a garment holding both legs shows ({@link HiddenHips}), NaN until one is found: later passes keep it. */
         double hiddenHips = Double.NaN;
         int passes;

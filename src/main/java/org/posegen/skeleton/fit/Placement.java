@@ -93,6 +93,7 @@ final class Placement {
         if (e.footR() < 0) {
             Cuts.legs(m, plan.cells, e.footL() % m.w + 0.5, e.footL() / m.w, top + HIPS * height);
             plan.legs = true;
+            plan.legsFrom = e.footL() / m.w;
             needCut(new Trace(legL, m, inside), "no recognisable biped: one foot found, the legs are not apart");
         }
         int[] legR = Geodesics.pathTo(pred, e.footR());
@@ -162,6 +163,9 @@ final class Placement {
         double crotch = BodyShape.crotch(m, lL, lR);
         // the decisions about cuts see the whole-cell exits, the joints are placed at those between cells
         Roots cell = new Roots(m, limbs, cellExit, outsideTorso, rLimb, crotch), sub = new Roots(m, limbs, exit, outsideTorso, wLimb, crotch);
+        for (int i = 0; i < 2; i++) { // a shoulder far above where its arm leaves the body is a guess (an arm cut free has its own rule)
+            confidence[rootJoint[i]] *= plan.alongBody[i] ? 1 : 1 - 0.5 * evidence(sub.raised[i], 3, 0.5);
+        }
         double[][] roots = sub.at;
         double[] rootArc = sub.arc;
         for (int i = 0; i < 2; i++) { // an arm cut free along the body: its shoulder an arm half width inside the outline
@@ -197,7 +201,11 @@ final class Placement {
                 cap(4 + 4 * side, 0.6, 0.3, 0.3, 0.3);
             }
             if (plan.legs) {
-                cap(12 + 4 * side, 0.45, 0.35, 0.45, 0.5);
+                double[] most = {0.45, 0.35, 0.45, 0.5}; // the joints along the cut; below it the silhouette shows the legs apart
+                for (int k = 0; k < 4; k++) {
+                    confidence[12 + 4 * side + k] = joints[2 * (12 + 4 * side + k) + 1] < plan.legsFrom ? Math.min(confidence[12 + 4 * side + k], most[k])
+                            : confidence[12 + 4 * side + k];
+                }
             }
         }
         set(0, mid(roots[2], roots[3]));
@@ -262,6 +270,7 @@ final class Placement {
             plan.hiddenHips = HiddenHips.hips(m, ink, l, r, x, from, shoulderY, height, 0.5 * (rLimb[2] + rLimb[3]));
             Cuts.legs(m, plan.cells, x, from, (Double.isNaN(plan.hiddenHips) ? hips : plan.hiddenHips) + 0.5 * (rLimb[2] + rLimb[3]));
             plan.legs = true;
+            plan.legsFrom = from;
             needCut(spine, "no recognisable biped: the legs part " + Math.round(100 * (hipY - hips) / height)
                     + "% of the height below where hips are");
         }
@@ -407,7 +416,10 @@ final class Placement {
                 : t.pointAt(s0 + ratio * (s1 - s0));
         set(j, new double[]{shown * bend[0] + (1 - shown) * prop[0], shown * bend[1] + (1 - shown) * prop[1]});
         // an elbow on an upper arm the body hides (from the shoulder, past where the path leaves it) is made up
-        confidence[j] = (shown * clamp(0.5 + f[1] / (0.2 * chord)) + (1 - shown) * 0.45) * (prop.length > 2 ? 1 - 0.3 * prop[2] : 1);
+        // a straight leg's knee half way is where a person puts it (thigh and shin about as long: no
+        // knee placed so on the test set is 3 % off); an arm bends more often at the elbow
+        double byProportion = j < 12 ? 0.45 : 0.6;
+        confidence[j] = (shown * clamp(0.5 + f[1] / (0.2 * chord)) + (1 - shown) * byProportion) * (prop.length > 2 ? 1 - 0.3 * prop[2] : 1);
     }
 
     /**

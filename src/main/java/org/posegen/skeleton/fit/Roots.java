@@ -14,6 +14,12 @@ final class Roots {
     final double[][] at = new double[4][];
     /** The arc length of each root along its limb's path. */
     final double[] arc = new double[4];
+    /**
+     * How far each shoulder was moved up to one arm half width below the top of the shoulder, in
+     * arm half widths (0 for the legs): an arm hanging against the side leaves the torso low, and
+     * its shoulder's height then comes from the outline above, not from where the arm leaves.
+     */
+    final double[] raised = new double[4];
 
     /**
      * @param exits        the arc length where each limb's path leaves the torso
@@ -29,7 +35,9 @@ final class Roots {
             arc[i] = Math.max(0, exits[i] - rLimb[i]);
             at[i] = t.pointAt(arc[i]);
             if (i < 2) {
+                double y = at[i][1];
                 at[i] = BodyShape.underShoulderTop(m, at[i], rLimb[i]);
+                raised[i] = (y - at[i][1]) / Math.max(1e-9, rLimb[i]);
             }
         }
         for (int i = 2; i < 4 && !Double.isNaN(crotch); i++) {

@@ -114,6 +114,34 @@ class BipedFitTest {
         return flat;
     }
 
+    /**
+     * The joints the fit says it is unsure of are the ones that are off: over the whole test set,
+     * the share of unsure joints more than 3 % of the height off is at least three times the share
+     * of the sure ones (measured: 17 of 108 against 11 of 272; before the knees on straight legs,
+     * the shoulders of arms hanging against the side and the ankles below a cut between the legs
+     * were told apart, 13 of 147 against 15 of 233), and at most a third of all joints are unsure.
+     */
+    @Test
+    void theUnsureJointsAreTheOnesFarOff() {
+        int unsure = 0, unsureFar = 0, sure = 0, sureFar = 0;
+        for (int i = 0; i < fits.length; i++) {
+            double[] f = Biped.joints(fits[i].rig()), t = cases.get(i).truth();
+            for (int j = 0; j < Biped.JOINT_COUNT; j++) {
+                boolean far = Math.hypot(f[2 * j] - t[2 * j], f[2 * j + 1] - t[2 * j + 1]) > 0.03 * cases.get(i).height();
+                if (fits[i].confidence(j) < FitResult.UNSURE) {
+                    unsure++;
+                    unsureFar += far ? 1 : 0;
+                } else {
+                    sure++;
+                    sureFar += far ? 1 : 0;
+                }
+            }
+        }
+        String counts = unsureFar + " of " + unsure + " unsure joints and " + sureFar + " of " + sure + " sure ones are over 3 % off";
+        assertTrue((double) unsureFar / unsure >= 3.0 * sureFar / sure, counts);
+        assertTrue(unsure <= (unsure + sure) / 3, counts);
+    }
+
     @Test
     void leftAndRightAreNeverSwapped() {
         for (int i = 0; i < fits.length; i++) {
