@@ -1,7 +1,6 @@
 package org.posegen.parts;
 
 import org.posegen.math.Geometry;
-import org.posegen.skeleton.BoneData;
 import org.posegen.skeleton.SkeletonData;
 
 /**
@@ -47,6 +46,12 @@ final class LimbReach {
     /** The reach of every part of {@code groups} over grid {@code g}; {@code band}: each part's blend band radius. */
     static LimbReach of(PartGrid g, PartGroups groups, double[] band) {
         SkeletonData rig = groups.rig();
+        return of(g, groups, band, rig.restSegments(new double[4 * rig.boneCount()]));
+    }
+
+    /** The reach with the bones as the segments {@code seg} ({x0, y0, x1, y1} per bone, e.g. {@link LimbTips#trimmed}). */
+    static LimbReach of(PartGrid g, PartGroups groups, double[] band, double[] seg) {
+        SkeletonData rig = groups.rig();
         double[] box = rig.bounds();
         double diagonal = Math.hypot(box[2] - box[0], box[3] - box[1]);
         int n = groups.partCount();
@@ -54,16 +59,15 @@ final class LimbReach {
         int[] bits = new int[g.opaque.length];
         double margin = MARGIN_FRACTION * diagonal;
         for (int p = 1; p < n && p < 32; p++) {
-            double[] w = halfWidths(g, groups, p, RAY_FRACTION * diagonal);
+            double[] w = halfWidths(g, groups, p, RAY_FRACTION * diagonal, seg);
             half[p] = w[0];
             sil[p] = w[1];
             double reach = REACH * Math.max(w[0], w[1]) + margin;
-            BoneData first = rig.bone(groups.firstBone(p));
-            double fx = first.endX() - first.startX(), fy = first.endY() - first.startY(), fl = Math.hypot(fx, fy);
+            int first = 4 * groups.firstBone(p);
+            double fx = seg[first + 2] - seg[first], fy = seg[first + 3] - seg[first + 1], fl = Math.hypot(fx, fy);
             for (int b : groups.bones(p)) {
-                BoneData d = rig.bone(b);
-                mark(g, bits, 1 << p, d.startX(), d.startY(), d.endX(), d.endY(), reach,
-                        first.startX(), first.startY(), fl > 0 ? fx / fl : 0, fl > 0 ? fy / fl : 0, Math.min(half[p], band[p]));
+                mark(g, bits, 1 << p, seg[4 * b], seg[4 * b + 1], seg[4 * b + 2], seg[4 * b + 3], reach,
+                        seg[first], seg[first + 1], fl > 0 ? fx / fl : 0, fl > 0 ? fy / fl : 0, Math.min(half[p], band[p]));
             }
         }
         return new LimbReach(bits, half, sil);
@@ -112,17 +116,16 @@ final class LimbReach {
     }
 
     /** Part p's drawn half width and the silhouette's half width by the rule in the class comment, in picture pixels. */
-    static double[] halfWidths(PartGrid g, PartGroups groups, int p, double cap) {
-        SkeletonData rig = groups.rig();
+    static double[] halfWidths(PartGrid g, PartGroups groups, int p, double cap, double[] seg) {
         double half = 0, silhouette = 0;
         double[] widths = new double[SAMPLES];
         for (int b : groups.bones(p)) {
-            BoneData d = rig.bone(b);
-            double dx = d.endX() - d.startX(), dy = d.endY() - d.startY(), len = Math.hypot(dx, dy);
+            double sx = seg[4 * b], sy = seg[4 * b + 1];
+            double dx = seg[4 * b + 2] - sx, dy = seg[4 * b + 3] - sy, len = Math.hypot(dx, dy);
             double nx = len > 0 ? -dy / len : 1, ny = len > 0 ? dx / len : 0;
             int k = 0;
             for (int s = 0; s < SAMPLES; s++) {
-                double t = 0.2 + 0.6 * s / (SAMPLES - 1), x = d.startX() + t * dx, y = d.startY() + t * dy;
+                double t = 0.2 + 0.6 * s / (SAMPLES - 1), x = sx + t * dx, y = sy + t * dy;
                 int cx = (int) Math.floor(x / g.factor), cy = (int) Math.floor(y / g.factor);
                 if (cx < 0 || cy < 0 || cx >= g.width || cy >= g.height || !g.opaque[g.index(cx, cy)] || onLine(g, g.index(cx, cy))) {
                     continue; // a bone on the outline measures nothing there

@@ -60,14 +60,17 @@ public final class PartMapper {
             double d = distanceToTransparent(argb, width, height, g.threshold, j[0], j[1], 2 * sigma / 1.3);
             radius[p] = Math.max(0.5 * sigma, Math.min(2 * sigma, 1.3 * d));
         }
-        LimbReach reach = LimbReach.of(g, groups, radius);
-        boolean[] torsoSeed = new boolean[g.opaque.length];
-        TorsoCore core = TorsoCore.of(g, groups, reach);
-        short[] cellLabel = grow(g, edge, groups, (float) edgeCost, reach, core, torsoSeed);
-        JointCut.apply(g, cellLabel, groups, radius, reach, core.cells());
+        LimbReach placed = LimbReach.of(g, groups, radius);
+        double[] seg = LimbTips.trimmed(g, groups, placed);
+        LimbReach reach = LimbReach.of(g, groups, radius, seg);
+        short[] seeds = new short[g.opaque.length];
+        TorsoCore core = TorsoCore.of(g, groups, reach, seg);
+        short[] cellLabel = grow(g, edge, groups, (float) edgeCost, reach, core, seeds, seg);
         double[] box = groups.rig().bounds();
         int inkCells = (int) Math.ceil(Math.hypot(box[2] - box[0], box[3] - box[1]) / INK_FRACTION / g.factor);
-        giveOutlinesToTheFront(g, edge, cellLabel, groups, inkCells, radius);
+        boolean[] givenBack = ForeignPieces.giveBack(g, cellLabel, groups, seg, inkCells);
+        JointCut.apply(g, cellLabel, groups, radius, reach, core.cells());
+        giveOutlinesToTheFront(g, edge, cellLabel, groups, inkCells, radius, givenBack);
         fillUnreached(g, cellLabel);
         short[] labels = new short[width * height];
         boolean[] anchored = new boolean[width * height];
@@ -77,7 +80,7 @@ public final class PartMapper {
             for (int x = 0; x < width; x++) {
                 int i = y * width + x, c = row + x / f;
                 labels[i] = (argb[i] >>> 24) == 0 ? PartMap.NONE : cellLabel[c];
-                anchored[i] = labels[i] == 0 && torsoSeed[c];
+                anchored[i] = labels[i] == 0 && seeds[c] == 0;
             }
         }
         PartCleanup.keepConnected(labels, width, height, groups.partCount(), anchored);
@@ -95,10 +98,11 @@ public final class PartMapper {
      * or have the colour of a dark neighbour in front (the inside of a thick line, a blot where lines
      * meet) pass to that neighbouring part in front, repeated {@code width} times, so the line moves
      * with the front part while the light side of the line stays. Not on the silhouette (a part's own outline against the background stays its
-     * own) and not near the joint of the two parts (there they blend).
+     * own), not near the joint of the two parts (there they blend) and not in the {@code kept} cells
+     * (what {@link ForeignPieces} gave back: a dark belt beside a hand is not the hand's outline).
      */
     private static void giveOutlinesToTheFront(PartGrid g, float[] edge, short[] label, PartGroups groups, int width,
-                                               double[] radius) {
+                                               double[] radius, boolean[] kept) {
         int s = g.stride;
         int[] step = {1, -1, s, -s};
         short[] next = label.clone();
@@ -112,7 +116,7 @@ public final class PartMapper {
                         continue;
                     }
                     boolean line = edge[i] >= INK_EDGE, dark = isDark(g.colour[i]);
-                    if (!dark || onSilhouette(g, i)) {
+                    if (!dark || kept[i] || onSilhouette(g, i)) {
                         continue;
                     }
                     int best = l;
@@ -155,7 +159,7 @@ public final class PartMapper {
 
     /** The multi-source Dijkstra of the class comment: a part label per padded cell (NONE where unreached). */
     private static short[] grow(PartGrid g, float[] edge, PartGroups groups, float edgeCost, LimbReach reach, TorsoCore torso,
-                                boolean[] torsoSeed) {
+                                short[] seeds, double[] seg) {
         boolean[] core = torso.cells();
         int cells = g.opaque.length;
         float[] dist = new float[cells];
@@ -171,7 +175,6 @@ public final class PartMapper {
             }
         }
         SkeletonData rig = groups.rig();
-        double[] seg = rig.restSegments(new double[4 * rig.boneCount()]);
         for (int b = 0; b < rig.boneCount(); b++) {
             int p = groups.partOf(b);
             boolean trunk = rig.bone(b).parent() >= 0 && p == 0;
@@ -182,9 +185,7 @@ public final class PartMapper {
             seed(g, edge, edgeCost, trunk, p == 0 ? torso : null, skip, seg[4 * b], seg[4 * b + 1], seg[4 * b + 2], seg[4 * b + 3],
                     (short) p, dist, label, heap);
         }
-        for (int i = 0; i < cells; i++) {
-            torsoSeed[i] = label[i] == 0; // the body part's seeds (its core and bones)
-        }
+        System.arraycopy(label, 0, seeds, 0, cells); // every part's seeds (the body part's: its core and bones)
         int s = g.stride;
         int[] step = {1, -1, s, -s, s + 1, s - 1, -s + 1, -s - 1};
         float f = g.factor;

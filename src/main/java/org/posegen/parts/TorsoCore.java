@@ -46,7 +46,7 @@ final class TorsoCore {
     }
 
     /** The core of {@code groups}' body part over grid {@code g}. */
-    static TorsoCore of(PartGrid g, PartGroups groups, LimbReach reach) {
+    static TorsoCore of(PartGrid g, PartGroups groups, LimbReach reach, double[] seg) {
         SkeletonData rig = groups.rig();
         boolean[] core = new boolean[g.opaque.length];
         double[] box = rig.bounds();
@@ -55,10 +55,10 @@ final class TorsoCore {
         for (int b = 0; b < rig.boneCount(); b++) {
             int p = groups.partOf(b);
             if (p != 0) {
-                BoneData d = rig.bone(b);
-                limbs.add(new double[]{d.startX(), d.startY(), d.endX(), d.endY(), reach.narrowHalfWidth(p) + 2 * margin});
+                double ax = seg[4 * b], ay = seg[4 * b + 1], bx = seg[4 * b + 2], by = seg[4 * b + 3];
+                limbs.add(new double[]{ax, ay, bx, by, reach.narrowHalfWidth(p) + 2 * margin});
                 if (groups.parentPart(p) != 0) {
-                    farLimbs.add(new double[]{d.startX(), d.startY(), d.endX(), d.endY(), reach.halfWidth(p) + margin});
+                    farLimbs.add(new double[]{ax, ay, bx, by, reach.halfWidth(p) + margin});
                 }
             }
         }

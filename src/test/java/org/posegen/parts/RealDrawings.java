@@ -10,12 +10,13 @@ import org.posegen.scene.RiggedCharacter;
 import org.posegen.skeleton.Pose;
 import org.posegen.skeleton.SkeletonData;
 import org.posegen.skeleton.fit.Biped;
+import org.posegen.skeleton.fit.BipedFit;
 import org.posegen.skinning.BindSettings;
 import org.posegen.skinning.SkinningMethod;
 
 /**
  * The arm raise on real public-domain drawings (src/test/resources/parts, see its README) whose
- * arms touch the body, with rigs placed by hand, against their true part maps ({@link RealDrawingTruth}):
+ * arms touch the body, with rigs placed by hand or fitted automatically ({@link Rig}), against their true part maps ({@link RealDrawingTruth}):
  * each automatic part's overlap with the true one (intersection over union), and stray pixels as in
  * {@link ArmRaise}: pixels opaque after the move outside the rest silhouette (grown by 1 px) and
  * outside the true arm (upper arm and forearm with hand of that side) turned about the shoulder to
@@ -71,7 +72,16 @@ final class RealDrawings {
         throw new IllegalArgumentException("no real drawing " + file);
     }
 
+    /** Where a case's rig comes from: the joints placed by hand, or the automatic fit ({@link BipedFit}) of the padded picture. */
+    enum Rig {
+        HAND, FITTED
+    }
+
     static RiggedCharacter character(Case k) {
+        return character(k, Rig.HAND);
+    }
+
+    static RiggedCharacter character(Case k, Rig how) {
         try {
             BufferedImage drawn = PictureIO.read(Path.of(RealDrawings.class.getResource("/parts/" + k.file()).toURI()));
             // room for the raised arm: MARGIN transparent pixels round the drawing, three times that on the right
@@ -79,11 +89,16 @@ final class RealDrawings {
             java.awt.Graphics2D g = pic.createGraphics();
             g.drawImage(drawn, MARGIN, MARGIN, null);
             g.dispose();
-            double[] j = k.joints().clone();
-            for (int i = 0; i < j.length; i++) {
-                j[i] += MARGIN;
+            SkeletonData rig;
+            if (how == Rig.FITTED) {
+                rig = BipedFit.fit(pic).rig();
+            } else {
+                double[] j = k.joints().clone();
+                for (int i = 0; i < j.length; i++) {
+                    j[i] += MARGIN;
+                }
+                rig = Biped.rig(j);
             }
-            SkeletonData rig = Biped.rig(j);
             return RiggedCharacter.bind(pic, rig, BindSettings.defaults().withMethod(SkinningMethod.CONTOUR));
         } catch (java.net.URISyntaxException e) {
             throw new IllegalStateException(e);
@@ -91,7 +106,11 @@ final class RealDrawings {
     }
 
     static Result measure(OffscreenRenderer r, Case k, boolean parts) {
-        RiggedCharacter c = character(k);
+        return measure(r, k, Rig.HAND, parts);
+    }
+
+    static Result measure(OffscreenRenderer r, Case k, Rig how, boolean parts) {
+        RiggedCharacter c = character(k, how);
         PartMap map = Parts.map(c);
         PartedCharacter pc = parts ? PartedCharacter.of(c, map) : null;
         BufferedImage rest = ArmRaise.render(r, c, pc);

@@ -13,8 +13,10 @@ import org.posegen.render.OffscreenRenderer;
 import org.posegen.scene.RiggedCharacter;
 
 /**
- * Prints the README's rows for the real drawings and writes, per drawing, the picture, the arm
- * raised without parts and with parts side by side on white, and its part map as map-FILE (not a test; needs GL).
+ * Prints the README's rows for the real drawings, with the rigs placed by hand and with the
+ * automatic fit's, and writes, per drawing and rig, the picture, the arm raised without parts and
+ * with parts side by side on white, its part map as map-FILE and where it differs from the truth as
+ * wrong-FILE (FILE with "fitted-" before it for the fit's rig; not a test; needs GL).
  */
 public final class RealDrawingsTable {
     private RealDrawingsTable() {
@@ -39,35 +41,38 @@ public final class RealDrawingsTable {
         Files.createDirectories(dir);
         try (OffscreenRenderer r = new OffscreenRenderer()) {
             for (RealDrawings.Case k : RealDrawings.CASES) {
-                RealDrawings.Result none = RealDrawings.measure(r, k, false), auto = RealDrawings.measure(r, k, true);
-                PartGroups g = PartGroups.of(RealDrawings.character(k).rig());
-                StringBuilder row = new StringBuilder(String.format(Locale.ROOT, "| %s | %.1f %% | %.1f %% |", k.what(),
-                        100 * none.stray(), 100 * auto.stray()));
-                StringBuilder head = new StringBuilder("| drawing | stray, no parts | stray, parts |");
-                for (int p = 0; p < g.partCount(); p++) {
-                    head.append(' ').append(g.name(p)).append(" |");
-                    row.append(String.format(Locale.ROOT, " %.2f |", auto.iou()[p]));
+                for (RealDrawings.Rig how : RealDrawings.Rig.values()) {
+                    RealDrawings.Result none = RealDrawings.measure(r, k, how, false), auto = RealDrawings.measure(r, k, how, true);
+                    PartGroups g = PartGroups.of(RealDrawings.character(k, how).rig());
+                    StringBuilder row = new StringBuilder(String.format(Locale.ROOT, "| %s | %s | %.1f %% | %.1f %% |", k.what(),
+                            how == RealDrawings.Rig.HAND ? "by hand" : "fitted", 100 * none.stray(), 100 * auto.stray()));
+                    StringBuilder head = new StringBuilder("| drawing | rig | stray, no parts | stray, parts |");
+                    for (int p = 0; p < g.partCount(); p++) {
+                        head.append(' ').append(g.name(p)).append(" |");
+                        row.append(String.format(Locale.ROOT, " %.2f |", auto.iou()[p]));
+                    }
+                    head.append(" arm_l | arm_r |");
+                    row.append(String.format(Locale.ROOT, " %.2f | %.2f |", auto.armIou("l"), auto.armIou("r")));
+                    System.out.println(head);
+                    System.out.println(row);
+                    BufferedImage[] pics = {none.rest(), none.posed(), auto.posed()};
+                    int w = pics[0].getWidth(), h = pics[0].getHeight();
+                    BufferedImage out = new BufferedImage(3 * w, h, BufferedImage.TYPE_INT_RGB);
+                    Graphics2D gr = out.createGraphics();
+                    gr.setColor(Color.WHITE);
+                    gr.fillRect(0, 0, 3 * w, h);
+                    for (int i = 0; i < 3; i++) {
+                        gr.drawImage(pics[i], i * w, 0, null);
+                    }
+                    gr.dispose();
+                    String file = (how == RealDrawings.Rig.HAND ? "" : "fitted-") + k.file();
+                    ImageIO.write(out, "png", dir.resolve(file).toFile());
+                    RiggedCharacter c = RealDrawings.character(k, how);
+                    PartMap map = Parts.map(c);
+                    ImageIO.write(PartMapImage.of(map), "png", dir.resolve("map-" + file).toFile());
+                    ImageIO.write(disagreement(c, map, RealDrawingTruth.labels(k, c.picture(), map.groups())), "png",
+                            dir.resolve("wrong-" + file).toFile());
                 }
-                head.append(" arm_l | arm_r |");
-                row.append(String.format(Locale.ROOT, " %.2f | %.2f |", auto.armIou("l"), auto.armIou("r")));
-                System.out.println(head);
-                System.out.println(row);
-                BufferedImage[] pics = {none.rest(), none.posed(), auto.posed()};
-                int w = pics[0].getWidth(), h = pics[0].getHeight();
-                BufferedImage out = new BufferedImage(3 * w, h, BufferedImage.TYPE_INT_RGB);
-                Graphics2D gr = out.createGraphics();
-                gr.setColor(Color.WHITE);
-                gr.fillRect(0, 0, 3 * w, h);
-                for (int i = 0; i < 3; i++) {
-                    gr.drawImage(pics[i], i * w, 0, null);
-                }
-                gr.dispose();
-                ImageIO.write(out, "png", dir.resolve(k.file()).toFile());
-                RiggedCharacter c = RealDrawings.character(k);
-                PartMap map = Parts.map(c);
-                ImageIO.write(PartMapImage.of(map), "png", dir.resolve("map-" + k.file()).toFile());
-                ImageIO.write(disagreement(c, map, RealDrawingTruth.labels(k, c.picture(), map.groups())), "png",
-                        dir.resolve("wrong-" + k.file()).toFile());
             }
         }
     }
