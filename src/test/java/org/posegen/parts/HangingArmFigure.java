@@ -172,7 +172,7 @@ final class HangingArmFigure {
         g.draw(s);
     }
 
-    private static boolean[] mask(Shape s, int w, int h) {
+    static boolean[] mask(Shape s, int w, int h) {
         boolean[] m = new boolean[w * h];
         for (int y = 0; y < h; y++) {
             for (int x = 0; x < w; x++) {
