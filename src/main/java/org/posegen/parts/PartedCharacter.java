@@ -43,6 +43,7 @@ public final class PartedCharacter {
     private final BufferedImage[] textures;
     private final int[] textureX;
     private final int[] textureY;
+    private final int[][] joined;
 
     private PartedCharacter(RiggedCharacter c, PartMap map, PartLayers layers) {
         this.character = c;
@@ -58,6 +59,7 @@ public final class PartedCharacter {
         textures = new BufferedImage[n];
         textureX = new int[n];
         textureY = new int[n];
+        joined = joined(map.groups());
         CanvasMesh full = c.mesh();
         int w = map.width(), h = map.height();
         int[] fullVertexOfGrid = new int[(full.columns() + 1) * (full.rows() + 1)];
@@ -184,21 +186,48 @@ public final class PartedCharacter {
      * as at the neck and the shoulders).
      */
     private void shares(int p, double x, double y, double[] share) {
-        int n = share.length;
-        for (int q = 0; q < n; q++) {
-            share[q] = q == p ? 1 : map.bandShare(p, q, x, y);
+        java.util.Arrays.fill(share, 0);
+        share[p] = 1;
+        for (int r : joined[p]) { // only parts across a joint share (bandShare is 0 for the others)
+            share[r] = Math.max(share[r], map.bandShare(p, r, x, y));
         }
-        for (int r = 0; r < n; r++) {
-            double sr = r == p ? 0 : map.bandShare(p, r, x, y);
+        for (int r : joined[p]) {
+            double sr = map.bandShare(p, r, x, y);
             if (sr <= 0) {
                 continue;
             }
-            for (int q = 0; q < n; q++) {
-                if (q != p && q != r) {
+            for (int q : joined[r]) {
+                if (q != p) {
                     share[q] = Math.max(share[q], sr * map.bandShare(r, q, x, y));
                 }
             }
         }
+    }
+
+    /** Per part the parts across one of its joints: its parent part and its child parts. */
+    private static int[][] joined(PartGroups groups) {
+        int n = groups.partCount();
+        int[] count = new int[n];
+        for (int q = 0; q < n; q++) {
+            int r = groups.parentPart(q);
+            if (r >= 0) {
+                count[q]++;
+                count[r]++;
+            }
+        }
+        int[][] out = new int[n][];
+        for (int q = 0; q < n; q++) {
+            out[q] = new int[count[q]];
+            count[q] = 0;
+        }
+        for (int q = 0; q < n; q++) {
+            int r = groups.parentPart(q);
+            if (r >= 0) {
+                out[q][count[q]++] = r;
+                out[r][count[r]++] = q;
+            }
+        }
+        return out;
     }
 
     private static int nearestOwnBone(int p, double x, double y, double[] seg, PartGroups groups) {
