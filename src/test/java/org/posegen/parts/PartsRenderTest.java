@@ -2,21 +2,21 @@ package org.posegen.parts;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.awt.image.BufferedImage;
 
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.posegen.render.OffscreenRenderer;
-import org.posegen.render.PartsRender;
 import org.posegen.skinning.BindSettings;
-import org.posegen.scene.RiggedCharacter;
 import org.posegen.skinning.BlendMode;
 import org.posegen.skinning.SkinningMethod;
 import org.posegen.testutil.GlTestSupport;
 
-/** Body parts through a real offscreen OpenGL context: the rest pose and raising a hanging arm. */
+/**
+ * Raising a hanging arm with body parts through a real offscreen OpenGL context, on all four
+ * hanging-arm figures (the rest pose on every figure: {@link PartStructureTest}).
+ */
 class PartsRenderTest {
     private static OffscreenRenderer renderer;
 
@@ -37,24 +37,7 @@ class PartsRenderTest {
     }
 
     @ParameterizedTest
-    @ValueSource(ints = {-1, 0, 2})
-    void theRestPoseWithPartsReproducesThePicture(int variant) {
-        RiggedCharacter c = PartedCharacterTest.character(variant);
-        PartedCharacter pc = PartedCharacter.of(c);
-        BufferedImage out = ArmRaise.render(renderer, c, pc);
-        BufferedImage pic = c.picture();
-        double sum = 0;
-        for (int y = 0; y < pic.getHeight(); y++) {
-            for (int x = 0; x < pic.getWidth(); x++) {
-                sum += ArmRaise.premultipliedDiff(pic.getRGB(x, y), out.getRGB(x, y));
-            }
-        }
-        double mean = sum / (pic.getWidth() * pic.getHeight());
-        assertTrue(mean < 1, "mean difference at rest " + mean);
-    }
-
-    @ParameterizedTest
-    @ValueSource(ints = {0, 1, 2})
+    @ValueSource(ints = {0, 1, 2, 3})
     void raisingAHangingArmTearsNothing(int variant) {
         HangingArmFigure f = HangingArmFigure.draw(variant);
         for (SkinningMethod m : SkinningMethod.values()) {
@@ -66,9 +49,7 @@ class PartsRenderTest {
                     assertTrue(r.strayShare() <= 0.05, what + "stray " + r.strayShare());
                     assertTrue(r.torsoDiff() <= 6, what + "torso changed by " + r.torsoDiff());
                     assertTrue(r.coveredOpaque() >= 0.95, what + "uncovered torso opaque " + r.coveredOpaque());
-                    if (variant != 2) { // a diffusion fill does not redraw stripes
-                        assertTrue(r.coveredColourDiff() <= 40, what + "uncovered torso colour off by " + r.coveredColourDiff());
-                    }
+                    assertTrue(r.coveredColourDiff() <= 40, what + "uncovered torso colour off by " + r.coveredColourDiff());
                 }
             }
         }

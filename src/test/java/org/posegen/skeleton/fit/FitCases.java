@@ -12,10 +12,10 @@ import org.posegen.io.PictureIO;
 import org.posegen.io.RigIO;
 import org.posegen.skeleton.SkeletonData;
 
-/** The fit's test set: pictures with the joints a person puts on them, and the error measure. */
-final class FitCases {
+/** The fit's test set: pictures with the joints a person puts on them, and the error measure (public: the body-part tests run on the same pictures). */
+public final class FitCases {
     /** One picture and its true joints (x, y per joint, {@link Biped#JOINTS} order). */
-    record Case(String name, String kind, BufferedImage picture, double[] truth) {
+    public record Case(String name, String kind, BufferedImage picture, double[] truth) {
         /** The character's standing height: from the top of the head to the lower foot tip. */
         double height() {
             return Math.max(truth[2 * 15 + 1], truth[2 * 19 + 1]) - truth[2 * 3 + 1];
@@ -31,7 +31,7 @@ final class FitCases {
     private FitCases() {
     }
 
-    static List<Case> all() {
+    public static List<Case> all() {
         List<Case> r = new ArrayList<>();
         r.add(new Case("default character", "shipped", PictureIO.read(Path.of("assets/character.png")),
                 Biped.joints(RigIO.read(RESOURCES.resolve("character.truth.rig.json")))));
