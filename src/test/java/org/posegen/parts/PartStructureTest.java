@@ -57,9 +57,7 @@ class PartStructureTest {
      * Figures left out entirely, each with its reason (cutting them does not end, so no property can
      * be checked). Empty means every figure of {@link PartFigures} runs.
      */
-    static final Map<String, String> NOT_RUN = Map.of(
-            "small picture, arms 20, fitted", "JointCut.outlinesToTheirInside never ends: its arms (9 px wide) lie wholly "
-                    + "within JointCut.OUTLINE of the silhouette, so cells of the upper arm's cut pass between arm and torso for ever");
+    static final Map<String, String> NOT_RUN = Map.of();
 
     private static OffscreenRenderer renderer;
 
