@@ -52,9 +52,7 @@ public final class PictureIO {
                             + Math.round((double) w * h / (1 << 20)) + " megapixels (at most "
                             + MAX_SIDE + " per side and " + (MAX_PIXELS >> 20) + " megapixels)");
                 }
-                if (format.equals("png")) {
-                    PngChunks.checkCrcs(file);
-                }
+                byte[] pngExif = format.equals("png") ? PngChunks.check(file) : null;
                 BufferedImage img = reader.read(0);
                 if (img.getColorModel().getColorSpace().getType() == java.awt.color.ColorSpace.TYPE_CMYK) {
                     throw new InputException(file, "is a CMYK picture (printing colours), and Posegen reads RGB pictures: save it"
@@ -65,7 +63,8 @@ public final class PictureIO {
                     throw new InputException(file, "holds " + count + (format.equals("gif") ? " pictures (an animated GIF)"
                             : " pages (a multi-page TIFF)") + ", and Posegen poses one still picture: save the one you want as a PNG");
                 }
-                return PictureOrientation.upright(toArgb(img), PictureOrientation.of(file));
+                int orientation = PictureOrientation.of(file, format, pngExif);
+                return PictureOrientation.upright(toArgb(img), orientation);
             } finally {
                 reader.dispose();
             }

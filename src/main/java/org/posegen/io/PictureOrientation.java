@@ -1,29 +1,53 @@
 package org.posegen.io;
 
 import java.awt.image.BufferedImage;
+import java.awt.image.DataBufferInt;
 import java.io.IOException;
 import java.nio.file.Path;
+import java.util.List;
 
-import com.drew.imaging.ImageMetadataReader;
 import com.drew.imaging.ImageProcessingException;
+import com.drew.imaging.jpeg.JpegMetadataReader;
+import com.drew.imaging.tiff.TiffMetadataReader;
+import com.drew.lang.ByteArrayReader;
 import com.drew.metadata.Metadata;
 import com.drew.metadata.MetadataException;
 import com.drew.metadata.exif.ExifIFD0Directory;
+import com.drew.metadata.exif.ExifReader;
 
 /**
- * A picture's EXIF orientation (TIFF tag 274, in JPEG, PNG {@code eXIf} and TIFF files): how the
- * stored pixels are turned or mirrored from the picture a viewer shows, so a photo or scan stored
- * sideways is read upright as every viewer shows it. Values 1-8 as the EXIF standard numbers them
- * (1 as stored, 3 turned half round, 6 and 8 stored a quarter turn off, 2/4/5/7 mirrored). Stateless.
+ * A picture's EXIF orientation (TIFF tag 274: in a JPEG's APP1 segment, a PNG's {@code eXIf} chunk,
+ * a TIFF's first directory): how the stored pixels are turned or mirrored from the picture a viewer
+ * shows, so a photo or scan stored sideways is read upright as every viewer shows it. Values 1-8 as
+ * the EXIF standard numbers them (1 as stored, 3 turned half round, 6 and 8 stored a quarter turn off,
+ * 2/4/5/7 mirrored). GIF and BMP carry none. Stateless.
  */
 final class PictureOrientation {
     private PictureOrientation() {
     }
 
-    /** The orientation stored in {@code file}, 1 when it has none or none that is readable. */
-    static int of(Path file) {
+    /**
+     * The orientation of a picture, 1 when it has none or none that is readable.
+     *
+     * @param format   the reader's format name, lower case
+     * @param pngExif  a PNG's EXIF block ({@link PngChunks#check}), or null
+     */
+    static int of(Path file, String format, byte[] pngExif) {
         try {
-            Metadata m = ImageMetadataReader.readMetadata(file.toFile());
+            Metadata m;
+            if (format.equals("png")) {
+                if (pngExif == null) {
+                    return 1;
+                }
+                m = new Metadata();
+                new ExifReader().extract(new ByteArrayReader(pngExif), m);
+            } else if (format.equals("jpeg") || format.equals("jpg")) {
+                m = JpegMetadataReader.readMetadata(file.toFile(), List.of(new ExifReader())); // APP1 only, up to the pixels
+            } else if (format.startsWith("tif")) {
+                m = TiffMetadataReader.readMetadata(file.toFile());
+            } else {
+                return 1;
+            }
             for (ExifIFD0Directory d : m.getDirectoriesOfType(ExifIFD0Directory.class)) {
                 if (d.containsTag(ExifIFD0Directory.TAG_ORIENTATION)) {
                     int o = d.getInt(ExifIFD0Directory.TAG_ORIENTATION);
@@ -36,38 +60,33 @@ final class PictureOrientation {
         return 1;
     }
 
-    /** Whether {@code orientation} swaps width and height. */
-    static boolean swapsSides(int orientation) {
-        return orientation >= 5;
-    }
-
     /** {@code img} (TYPE_INT_ARGB) as a viewer shows it under {@code orientation}; the same object for 1. */
     static BufferedImage upright(BufferedImage img, int orientation) {
         if (orientation <= 1 || orientation > 8) {
             return img;
         }
         int w = img.getWidth(), h = img.getHeight();
-        boolean swap = swapsSides(orientation);
+        boolean swap = orientation >= 5;
         int ow = swap ? h : w, oh = swap ? w : h;
-        int[] src = img.getRGB(0, 0, w, h, null, 0, w);
-        int[] dst = new int[src.length];
-        for (int y = 0; y < oh; y++) {
-            for (int x = 0; x < ow; x++) {
-                int sx, sy; // the stored pixel shown at (x, y)
-                switch (orientation) {
-                    case 2 -> { sx = w - 1 - x; sy = y; }
-                    case 3 -> { sx = w - 1 - x; sy = h - 1 - y; }
-                    case 4 -> { sx = x; sy = h - 1 - y; }
-                    case 5 -> { sx = y; sy = x; }
-                    case 6 -> { sx = y; sy = h - 1 - x; }
-                    case 7 -> { sx = w - 1 - y; sy = h - 1 - x; }
-                    default -> { sx = w - 1 - y; sy = x; } // 8
-                }
-                dst[y * ow + x] = src[sy * w + sx];
+        BufferedImage out = new BufferedImage(ow, oh, BufferedImage.TYPE_INT_ARGB);
+        int[] src = ((DataBufferInt) img.getRaster().getDataBuffer()).getData();
+        int[] dst = ((DataBufferInt) out.getRaster().getDataBuffer()).getData();
+        for (int y = 0, o = 0; y < oh; y++) {
+            // the stored pixel shown at (0, y), and the step to the one shown at (x + 1, y)
+            int i, step;
+            switch (orientation) {
+                case 2 -> { i = y * w + w - 1; step = -1; }
+                case 3 -> { i = (h - 1 - y) * w + w - 1; step = -1; }
+                case 4 -> { i = (h - 1 - y) * w; step = 1; }
+                case 5 -> { i = y; step = w; }
+                case 6 -> { i = (h - 1) * w + y; step = -w; }
+                case 7 -> { i = (h - 1) * w + w - 1 - y; step = -w; }
+                default -> { i = w - 1 - y; step = w; } // 8
+            }
+            for (int x = 0; x < ow; x++, i += step) {
+                dst[o++] = src[i];
             }
         }
-        BufferedImage out = new BufferedImage(ow, oh, BufferedImage.TYPE_INT_ARGB);
-        out.setRGB(0, 0, ow, oh, dst, 0, ow);
         return out;
     }
 }

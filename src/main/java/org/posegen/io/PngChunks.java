@@ -10,29 +10,38 @@ import java.nio.file.Path;
 import java.util.zip.CRC32;
 
 /**
- * Checks a PNG file's chunk checksums, which Java's PNG reader does not: a critical chunk (IHDR,
- * PLTE, IDAT, IEND: its type starts with a capital) whose CRC is wrong means the file was damaged
- * after it was written, and is refused as libpng refuses it. Ancillary chunks (text, colour profile)
- * with a wrong CRC are skipped by the reader anyway. Stops at IEND or at the file's end (a file cut
- * short is left to the reader's own error). Stateless.
+ * One pass over a PNG file's chunks, before its pixels are decoded: checks the checksums Java's PNG
+ * reader does not, and picks up the EXIF block. A chunk that makes the pixels (IHDR, PLTE, IDAT, IEND
+ * and every other critical chunk, whose type starts with a capital, and tRNS, the transparency) whose
+ * CRC is wrong means the file was damaged after it was written, and is refused as libpng refuses it.
+ * Other ancillary chunks (text, colour profile) are skipped unread, so a huge one costs no time. The
+ * {@code eXIf} chunk is read when it is at most {@value #MAX_EXIF} bytes and its CRC is right (as
+ * libpng keeps it); the first one counts. Stops at IEND or at the file's end (a file cut short is left
+ * to the reader's own error). Stateless.
  */
 final class PngChunks {
+    /** The largest eXIf chunk read (EXIF in a JPEG is limited to 64 KB; this allows a thumbnail). */
+    static final int MAX_EXIF = 1 << 20;
     private static final byte[] SIGNATURE = {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
 
     private PngChunks() {
     }
 
     /**
-     * @throws InputException naming the first critical chunk whose CRC is wrong, or a chunk length
-     *                        that cannot be
+     * Checks the chunks of {@code file} and returns its EXIF block (the eXIf chunk's data, a TIFF
+     * structure), or null when it has none usable or is not a PNG.
+     *
+     * @throws InputException naming the first chunk that makes the pixels whose CRC is wrong, or a
+     *                        chunk length that cannot be
      * @throws IOException    when the file cannot be read
      */
-    static void checkCrcs(Path file) throws IOException {
+    static byte[] check(Path file) throws IOException {
+        byte[] exif = null;
         try (DataInputStream in = new DataInputStream(new BufferedInputStream(Files.newInputStream(file), 1 << 16))) {
             byte[] sig = new byte[SIGNATURE.length];
             in.readFully(sig);
             if (!java.util.Arrays.equals(sig, SIGNATURE)) {
-                return; // not a PNG: the reader says what it is
+                return null; // not a PNG: the reader says what it is
             }
             byte[] buf = new byte[1 << 16];
             CRC32 crc = new CRC32();
@@ -45,29 +54,39 @@ final class PngChunks {
                     throw new InputException(file, "is a damaged PNG: its " + name + " chunk at byte " + offset
                             + " claims " + length + " bytes, more than a PNG chunk can hold");
                 }
-                crc.reset();
-                crc.update(type);
-                for (long left = length; left > 0; ) {
-                    int n = in.read(buf, 0, (int) Math.min(buf.length, left));
-                    if (n < 0) {
-                        return;
+                boolean pixels = (type[0] & 0x20) == 0 || name.equals("tRNS");
+                boolean wantExif = exif == null && name.equals("eXIf") && length <= MAX_EXIF;
+                if (!pixels && !wantExif) {
+                    in.skipNBytes(length + 4); // the data and the CRC
+                } else {
+                    byte[] data = wantExif ? new byte[(int) length] : null;
+                    crc.reset();
+                    crc.update(type);
+                    for (long done = 0; done < length; ) {
+                        int n = (int) Math.min(buf.length, length - done);
+                        in.readFully(buf, 0, n);
+                        crc.update(buf, 0, n);
+                        if (data != null) {
+                            System.arraycopy(buf, 0, data, (int) done, n);
+                        }
+                        done += n;
                     }
-                    crc.update(buf, 0, n);
-                    left -= n;
-                }
-                long stored = in.readInt() & 0xFFFFFFFFL;
-                boolean critical = (type[0] & 0x20) == 0;
-                if (critical && stored != crc.getValue()) {
-                    throw new InputException(file, "is a damaged PNG: the checksum (CRC) of its " + name + " chunk at byte "
-                            + offset + " is wrong, so its pixels cannot be trusted (was the file changed or copied badly?)");
+                    boolean right = (in.readInt() & 0xFFFFFFFFL) == crc.getValue();
+                    if (pixels && !right) {
+                        throw new InputException(file, "is a damaged PNG: the checksum (CRC) of its " + name + " chunk at byte "
+                                + offset + " is wrong, so its pixels cannot be trusted (was the file changed or copied badly?)");
+                    }
+                    if (data != null && right) {
+                        exif = data;
+                    }
                 }
                 if (name.equals("IEND")) {
-                    return;
+                    return exif;
                 }
                 offset += 12 + length;
             }
         } catch (EOFException e) {
-            // cut short: PictureIO's reader says so, or reads what is there
+            return exif; // cut short: PictureIO's reader says so, or reads what is there
         }
     }
 }

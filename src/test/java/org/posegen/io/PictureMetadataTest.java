@@ -144,6 +144,43 @@ class PictureMetadataTest {
         assertEquals(0xFF0000FF, img.getRGB(39, 19));
     }
 
+    @Test
+    void aWrongChecksumOnTheTransparencyIsRefusedAndOnTheExifBlockIgnored() throws IOException {
+        byte[] trns = withChunk(png(stored()), "tRNS", new byte[]{0, 0, 0, 0, 0, 0}); // an RGB PNG's transparent colour
+        trns[33 + 8 + 6] ^= 0x55;
+        Path bad = dir.resolve("trns.png");
+        Files.write(bad, trns);
+        InputException e = assertThrows(InputException.class, () -> PictureIO.read(bad));
+        assertTrue(e.getMessage().contains("checksum (CRC) of its tRNS chunk at byte 33"), e.getMessage());
+        // an eXIf block that fails its checksum is not believed (as libpng drops it): the picture stays as stored
+        byte[] exif = withChunk(png(stored()), "eXIf", tiffWithOrientation(6));
+        exif[33 + 8 + 26] ^= 0x55;
+        Path f = dir.resolve("exifcrc.png");
+        Files.write(f, exif);
+        BufferedImage img = PictureIO.read(f);
+        assertEquals(40, img.getWidth());
+        assertEquals(0xFF00FF00, img.getRGB(0, 0));
+    }
+
+    @Test
+    void aHugeTextChunkIsSkippedUnread() throws IOException {
+        // 37 x 23 pixels after a 256 MB text chunk (a sparse file): read as if the chunk were not there
+        byte[] plain = png(stored());
+        Path f = dir.resolve("bigtext.png");
+        long length = 256L << 20;
+        try (var ch = java.nio.channels.FileChannel.open(f, java.nio.file.StandardOpenOption.CREATE_NEW,
+                java.nio.file.StandardOpenOption.WRITE)) {
+            ch.write(ByteBuffer.wrap(plain, 0, 33));
+            ch.write(ByteBuffer.allocate(8).putInt((int) length).put("tEXt".getBytes(StandardCharsets.US_ASCII)).flip());
+            ch.position(33 + 8 + length);
+            ch.write(ByteBuffer.allocate(4).putInt(0x12345678).flip()); // not its CRC: not read anyway
+            ch.write(ByteBuffer.wrap(plain, 33, plain.length - 33));
+        }
+        BufferedImage img = PictureIO.read(f);
+        assertEquals(40, img.getWidth());
+        assertEquals(0xFF0000FF, img.getRGB(39, 19));
+    }
+
     private static int indexOf(byte[] data, String s) {
         byte[] t = s.getBytes(StandardCharsets.US_ASCII);
         outer:
