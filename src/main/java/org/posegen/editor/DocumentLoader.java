@@ -224,9 +224,9 @@ public final class DocumentLoader {
                 labels = PartMapIO.labels(file, p.partMap(), names, img);
                 List<String> scattered = PartPieces.scattered(labels, img.getWidth(), img.getHeight(), names);
                 if (!scattered.isEmpty()) {
-                    notice = (notice == null ? "" : notice + ". ") + "The part map of " + file.getFileName() + " has parts in many"
-                            + " separate pieces (" + String.join(", ", scattered.subList(0, Math.min(3, scattered.size())))
-                            + (scattered.size() > 3 ? ", ..." : "") + "): posed, they come apart; join them with the part brush";
+                    notice = (notice == null ? "" : notice + ". ") + "Parts in many pieces, they come apart when posed (part brush"
+                            + " joins them): " + String.join(", ", scattered.subList(0, Math.min(3, scattered.size())))
+                            + (scattered.size() > 3 ? ", ..." : "") + " in " + file.getFileName();
                 }
             } catch (InputException e) {
                 if (picture == null) {

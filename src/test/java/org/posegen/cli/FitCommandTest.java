@@ -66,7 +66,7 @@ class FitCommandTest {
         assertFalse(Files.exists(out));
         cli.run("render", "--image", pic.toString(), "--out", dir.resolve("x.png").toString());
         assertEquals(1, cli.exit);
-        assertTrue(cli.err.contains("cannot fit the biped"), cli.err);
+        assertTrue(cli.err.contains("cannot fit the biped") && cli.err.contains("then pass --rig"), cli.err);
     }
 
     @Test
