@@ -64,9 +64,9 @@ final class FitCommand implements Callable<Integer> {
         try {
             return BipedFit.fit(picture);
         } catch (FitException e) {
-            throw new InputException(file, "cannot fit the biped: " + e.getMessage() + ". Place the bones by hand instead: open"
-                    + " the picture in the editor (posegen " + file.getFileName() + "), drag the skeleton's points onto the"
-                    + " character, File > Save Rig, then pass --rig", e);
+            throw new InputException(file, "cannot fit the biped: " + e.getMessage() + (!e.shape() ? "" : ". Place the bones by hand"
+                    + " instead: open the picture in the editor (posegen " + file.getFileName() + "), drag the skeleton's points"
+                    + " onto the character, File > Save Rig, then pass --rig"), e);
         }
     }
 }

@@ -69,7 +69,7 @@ public final class AutoFit {
         }
         if (BackgroundRemoval.needed(picture)) {
             throw new FitException("the picture has no transparent background, so the character cannot be told from it: "
-                    + "File ▸ Remove Background… makes a flat background transparent");
+                    + "File ▸ Remove Background… makes a flat background transparent", false);
         }
         return fitted(BipedFit.fit(picture), current);
     }

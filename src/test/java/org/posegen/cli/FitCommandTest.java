@@ -66,7 +66,19 @@ class FitCommandTest {
         assertFalse(Files.exists(out));
         cli.run("render", "--image", pic.toString(), "--out", dir.resolve("x.png").toString());
         assertEquals(1, cli.exit);
-        assertTrue(cli.err.contains("cannot fit the biped") && cli.err.contains("then pass --rig"), cli.err);
+        assertTrue(cli.err.contains("cannot fit the biped") && !cli.err.contains("--rig"), "nothing to place bones on: " + cli.err);
+        // a silhouette that is no biped (a disc): the way on is to place the bones by hand
+        BufferedImage disc = new BufferedImage(120, 120, BufferedImage.TYPE_INT_ARGB);
+        java.awt.Graphics2D g = disc.createGraphics();
+        g.setColor(java.awt.Color.RED);
+        g.fillOval(10, 10, 100, 100);
+        g.dispose();
+        Path round = dir.resolve("disc.png");
+        AtomicFiles.writePng(round, disc);
+        cli.run("fit", "--image", round.toString(), "--out", out.toString());
+        assertEquals(1, cli.exit);
+        assertTrue(cli.err.contains("no recognisable biped") && cli.err.contains("drag the skeleton's points onto the character,"
+                + " File > Save Rig, then pass --rig"), cli.err);
     }
 
     @Test

@@ -41,9 +41,9 @@ final class SkeletonCommands {
         try {
             model().rigOperations().autoFit();
         } catch (FitException e) {
-            c.prompts().inform("Auto-fit", "The skeleton cannot be fitted to this picture: " + e.getMessage()
-                    + ". Fit it by hand: drag its yellow points onto the character (Skeleton ▸ Place Biped Over Picture"
-                    + " starts it over the whole character).");
+            c.prompts().inform("Auto-fit", "The skeleton cannot be fitted to this picture: " + e.getMessage() + (!e.shape() ? "."
+                    : ". Fit it by hand: drag its yellow points onto the character (Skeleton ▸ Place Biped Over Picture"
+                    + " starts it over the whole character)."));
             return;
         }
         c.setTool(c.moveTool);

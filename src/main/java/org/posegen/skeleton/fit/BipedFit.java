@@ -43,7 +43,7 @@ public final class BipedFit {
             if (!org.posegen.picture.FlatBackground.hasTransparency(picture)) {
                 throw new FitException("the picture has no transparent background, so the character cannot be told from it"
                         + " (fitting reads the outline from the alpha channel): make the background transparent first,"
-                        + " e.g. with the editor's File ▸ Remove Background…");
+                        + " e.g. with the editor's File ▸ Remove Background…", false);
             }
             throw failure;
         }

@@ -98,7 +98,7 @@ final class WorkMask {
         Components c = Components.of(on, aw, ah);
         if (c.count() == 0) {
             throw new FitException(any ? "no part of the picture is at least half opaque: there is no character to fit"
-                    : "the picture has no opaque pixels: there is no character to fit");
+                    : "the picture has no opaque pixels: there is no character to fit", false);
         }
         int[] order = c.bySize();
         int main = order[0];
@@ -122,7 +122,7 @@ final class WorkMask {
             }
             throw new FitException(String.format(Locale.ROOT, "the picture shows %d separate figures of similar size "
                     + "(the largest two cover %d and %d pixels): put one character in a picture to fit it",
-                    similar, (long) c.area[main] * k * k, (long) c.area[order[1]] * k * k));
+                    similar, (long) c.area[main] * k * k, (long) c.area[order[1]] * k * k), false);
         }
         if (order.length > 1) {
             notes.add((order.length - 1) + " small separate opaque part(s) ignored (largest "
