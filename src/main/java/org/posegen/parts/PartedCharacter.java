@@ -173,7 +173,7 @@ public final class PartedCharacter {
                 for (int b = 0; b < nb; b++) {
                     out[o + b] = 0;
                 }
-                out[o + nearestOwnBone(p, x, y, seg, groups)] = 1;
+                out[o + nearestSharedBone(x, y, seg, groups, share)] = 1;
             }
         }
         return new Weights(n, nb, out);
@@ -230,10 +230,19 @@ public final class PartedCharacter {
         return out;
     }
 
-    private static int nearestOwnBone(int p, double x, double y, double[] seg, PartGroups groups) {
-        int best = groups.firstBone(p);
+    /**
+     * For a vertex none of whose weights fall on the bones it may take (a vertex in the gap between
+     * two legs, weighted to the other leg): the nearest bone of the parts it takes a share of. Within
+     * a joint's blend band both sides take a share of the same parts, so both copies of a shared
+     * vertex follow the same bone and the joint stays closed; elsewhere that is the part's own bones.
+     */
+    private static int nearestSharedBone(double x, double y, double[] seg, PartGroups groups, double[] share) {
+        int best = -1;
         double bestD = Double.POSITIVE_INFINITY;
-        for (int b : groups.bones(p)) {
+        for (int b = 0; b < seg.length / 4; b++) {
+            if (share[groups.partOf(b)] <= 0) {
+                continue;
+            }
             double d = Geometry.pointSegmentDistanceSq(x, y, seg[4 * b], seg[4 * b + 1], seg[4 * b + 2], seg[4 * b + 3]);
             if (d < bestD) {
                 bestD = d;

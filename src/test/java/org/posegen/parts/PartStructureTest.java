@@ -41,16 +41,7 @@ class PartStructureTest {
     static final Map<String, Map<Property, String>> KNOWN_FAILURES = knownFailures();
 
     private static Map<String, Map<Property, String>> knownFailures() {
-        // PartedCharacter.partWeights: a vertex whose character weights lie wholly on bones outside its
-        // part and its joints' neighbours (one in the 8 px gap between the legs, next to the other leg)
-        // takes its part's nearest own bone; the same grid vertex in the thigh and in the shin then
-        // takes the thigh's and the shin's bone, and the knee opens there (1 of 14 shared vertices)
-        String knee = "the knee opens at a vertex between the legs (PartedCharacter's nearest-own-bone fallback)";
-        Map<String, Map<Property, String>> m = new java.util.HashMap<>();
-        for (String f : new String[]{"hanging arms 0", "hanging arms 1", "hanging arms 2", "hanging arms 3", "seamless sleeve"}) {
-            m.put(f, Map.of(Property.BLEND_BAND, knee));
-        }
-        return Map.copyOf(m);
+        return Map.of();
     }
 
     /**
