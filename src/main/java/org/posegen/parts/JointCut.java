@@ -36,7 +36,7 @@ final class JointCut {
      */
     static void apply(PartGrid g, short[] label, PartGroups groups, double[] band, LimbReach reach, boolean[] bodySeed) {
         for (int p = 1; p < groups.partCount(); p++) {
-            if (groups.parentPart(p) == 0 && hasChild(groups, p) && groups.drawRank(p) > groups.drawRank(0)) {
+            if (groups.parentPart(p) == 0 && groups.hasChildPart(p) && groups.drawRank(p) > groups.drawRank(0)) {
                 cut(g, label, groups, p, band[p], reach, bodySeed);
             }
         }
@@ -154,16 +154,6 @@ final class JointCut {
             }
         }
         return any;
-    }
-
-    /** True when a part hangs off part p: a limb of two or more parts, not the head. */
-    private static boolean hasChild(PartGroups groups, int p) {
-        for (int q = 1; q < groups.partCount(); q++) {
-            if (groups.parentPart(q) == p) {
-                return true;
-            }
-        }
-        return false;
     }
 
     /** True when part l hangs off part p (p is among its ancestors). */

@@ -36,7 +36,7 @@ final class LimbTips {
         java.util.List<Boolean> escaping = new java.util.ArrayList<>(java.util.List.of(false));
         for (int b = 0; b < rig.boneCount(); b++) {
             int p = groups.partOf(b);
-            if (p == 0 || groups.parentPart(p) <= 0 || carriesPart(groups, p) || hasChildIn(rig, groups, b, p)) {
+            if (p == 0 || groups.parentPart(p) <= 0 || groups.hasChildPart(p) || hasChildIn(rig, groups, b, p)) {
                 continue;
             }
             double ax = seg[4 * b], ay = seg[4 * b + 1], bx = seg[4 * b + 2], by = seg[4 * b + 3];
@@ -106,15 +106,6 @@ final class LimbTips {
     private static boolean heldByLimb(LimbReach reach, PartGroups groups, int p, int cell) {
         for (int q = p; q > 0; q = groups.parentPart(q)) {
             if (reach.allows(q, cell)) {
-                return true;
-            }
-        }
-        return false;
-    }
-
-    private static boolean carriesPart(PartGroups groups, int p) {
-        for (int q = 1; q < groups.partCount(); q++) {
-            if (groups.parentPart(q) == p) {
                 return true;
             }
         }

@@ -138,6 +138,16 @@ public final class PartGroups {
         return parentPart[p];
     }
 
+    /** True when another part hangs off part {@code p} (an upper arm carrying its forearm). */
+    public boolean hasChildPart(int p) {
+        for (int q = 0; q < parentPart.length; q++) {
+            if (parentPart[q] == p) {
+                return true;
+            }
+        }
+        return false;
+    }
+
     /** Part {@code p}'s first bone (the one whose start is its joint). */
     public int firstBone(int p) {
         return firstBone[p];

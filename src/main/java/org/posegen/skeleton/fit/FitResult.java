@@ -53,7 +53,8 @@ public record FitResult(org.posegen.skeleton.SkeletonData rig, double[] confiden
         double[] j = Biped.joints(rig);
         for (int i = 0; i < Biped.JOINT_COUNT; i++) {
             b.append(String.format(Locale.ROOT, "%-12s %-24s %7.1f %7.1f  confidence %.2f%s%n", Biped.JOINTS.get(i),
-                    Biped.JOINT_LABELS.get(i), j[2 * i], j[2 * i + 1], confidence[i], confidence[i] < UNSURE ? "  (unsure)" : ""));
+                    Biped.JOINT_LABELS.get(i), j[2 * i], j[2 * i + 1], Math.floor(confidence[i] * 100 + 1e-9) / 100, // floored: 0.499 is no "0.50 (unsure)"
+                    confidence[i] < UNSURE ? "  (unsure)" : ""));
         }
         List<String> u = unsure();
         b.append(u.isEmpty() ? "unsure: none" : "unsure: " + String.join(", ", u)).append(System.lineSeparator());
