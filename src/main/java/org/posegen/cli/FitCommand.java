@@ -17,8 +17,8 @@ import picocli.CommandLine.Option;
 
 /** Fits the biped to a picture's silhouette and writes the rig. */
 @Command(name = "fit", mixinStandardHelpOptions = true,
-        description = {"Fit the 19-bone biped to a character picture automatically, from its alpha channel (and the drawn lines "
-                + "where an arm lies over the body), and write the rig.",
+        description = {"Fit the 19-bone biped to a character picture automatically, from its alpha channel (the outline), the drawn"
+                + " lines where an arm lies over the body and the colours where a garment hides the hips, and write the rig.",
                 "Needs one character standing upright with a head, two arms and two legs (they may touch the body); "
                         + "joints the outline does not show clearly are listed as unsure (check them in the editor)."})
 final class FitCommand implements Callable<Integer> {

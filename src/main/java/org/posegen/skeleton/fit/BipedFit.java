@@ -8,7 +8,8 @@ import org.posegen.skeleton.SkeletonData;
 import org.posegen.skeleton.SkeletonException;
 
 /**
- * Fits the 19-bone biped to a character picture from its alpha channel alone: the silhouette's
+ * Fits the 19-bone biped to a character picture from its alpha channel (and, where the outline does
+ * not show them, the drawn lines of an arm over the body and the colours of a garment over the hips): the silhouette's
  * distance transform and pruned medial skeleton give the head, hands and feet and the paths
  * between them, and the widths along those paths place the joints ({@link Placement}). The fit
  * runs on the silhouette and on its mirror image and averages the two (the mirror's left and right
