@@ -13,7 +13,8 @@ import org.posegen.editor.document.Mode;
 import org.posegen.parts.PartedCharacter;
 
 /**
- * Undo and redo of part edits (the cut tool, the part brush, the parts setting) bring back the
+ * Undo and redo of part edits (the cut tool, the part brush, the parts setting) and of a weight
+ * brush stroke bring back the
  * part map and the parted character cut before at once: nothing is cut again and no automatic map
  * is computed again (counted, not timed).
  */
@@ -92,6 +93,31 @@ class PartsUndoTest extends PoseDocumentTestBase {
         model.redo();
         model.undo();
         assertSame(brushed, shownAtOnce());
+        assertEquals(cuts, model.parts().cutsMade(), "parted characters cut");
+        assertEquals(maps, model.parts().mapsMade(), "automatic maps computed");
+    }
+
+    @Test
+    void undoAndRedoOfAWeightStrokeShowThePartsCutBeforeWithoutCuttingAgain() {
+        PartedCharacter first = partsOn();
+        int lower = model.rig().indexOf("lower_arm_r");
+        float[] seg = model.display().segments();
+        model.gestures().beginPaint(lower, org.posegen.skinning.WeightBrush.Mode.ADD);
+        assertTrue(model.gestures().paintDab(seg[4 * lower + 2], seg[4 * lower + 3], 25, 0.9));
+        model.gestures().endPaint();
+        thread.awaitBinding(model);
+        thread.awaitParts(model);
+        PartedCharacter painted = model.parts().shown();
+        assertNotNull(painted);
+        assertNotSame(first, painted, "the painted weights are cut into the parts");
+        int cuts = model.parts().cutsMade(), maps = model.parts().mapsMade();
+
+        model.undo();
+        thread.awaitBinding(model);
+        assertSame(first, shownAtOnce(), "the parts of the weights before the stroke");
+        model.redo();
+        thread.awaitBinding(model);
+        assertSame(painted, shownAtOnce());
         assertEquals(cuts, model.parts().cutsMade(), "parted characters cut");
         assertEquals(maps, model.parts().mapsMade(), "automatic maps computed");
     }
