@@ -6,16 +6,14 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.awt.image.BufferedImage;
 import java.util.Map;
 
-import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.extension.RegisterExtension;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.posegen.mesh.CanvasMesh;
-import org.posegen.render.OffscreenRenderer;
 import org.posegen.scene.RiggedCharacter;
 import org.posegen.skeleton.Pose;
-import org.posegen.testutil.GlTestSupport;
+import org.posegen.testutil.SharedRenderer;
 
 /**
  * Part textures cropped to their parts' boxes: they hold every pixel the part shows, take memory in
@@ -23,23 +21,8 @@ import org.posegen.testutil.GlTestSupport;
  * pixels the picture-sized textures rendered before (transparent outside the part).
  */
 class PartTextureCropTest {
-    private static OffscreenRenderer renderer;
-
-    @BeforeEach
-    void needGl() {
-        GlTestSupport.assumeGl();
-        if (renderer == null) {
-            renderer = new OffscreenRenderer();
-        }
-    }
-
-    @AfterAll
-    static void close() {
-        if (renderer != null) {
-            renderer.close();
-            renderer = null;
-        }
-    }
+    @RegisterExtension
+    static final SharedRenderer GL = new SharedRenderer();
 
     /** Part p's texture as it was before the crop: picture-sized, transparent outside the crop. */
     private static BufferedImage whole(PartedCharacter pc, int p) {
@@ -62,11 +45,11 @@ class PartTextureCropTest {
             if (m.triangleCount() == 0) {
                 continue;
             }
-            renderer.setTriangleOrder(pc.triangleOrder(p));
-            BufferedImage cropped = renderer.render(m, pc.positions(p), pc.texture(p), pc.textureX(p), pc.textureY(p),
+            GL.get().setTriangleOrder(pc.triangleOrder(p));
+            BufferedImage cropped = GL.get().render(m, pc.positions(p), pc.texture(p), pc.textureX(p), pc.textureY(p),
                     null, scale, -40, -40, w + 80, h + 80, null);
-            renderer.setTriangleOrder(pc.triangleOrder(p));
-            BufferedImage before = renderer.render(m, pc.positions(p), whole(pc, p), -1, 0, null, scale, -40, -40, w + 80, h + 80, null);
+            GL.get().setTriangleOrder(pc.triangleOrder(p));
+            BufferedImage before = GL.get().render(m, pc.positions(p), whole(pc, p), -1, 0, null, scale, -40, -40, w + 80, h + 80, null);
             for (int y = 0; y < before.getHeight(); y++) {
                 for (int x = 0; x < before.getWidth(); x++) {
                     int b = before.getRGB(x, y), c = cropped.getRGB(x, y);

@@ -2,39 +2,21 @@ package org.posegen.parts;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-
-import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.extension.RegisterExtension;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
-import org.posegen.render.OffscreenRenderer;
 import org.posegen.skinning.BindSettings;
 import org.posegen.skinning.BlendMode;
 import org.posegen.skinning.SkinningMethod;
-import org.posegen.testutil.GlTestSupport;
+import org.posegen.testutil.SharedRenderer;
 
 /**
  * Raising a hanging arm with body parts through a real offscreen OpenGL context, on all four
  * hanging-arm figures (the rest pose on every figure: {@link PartStructureTest}).
  */
 class PartsRenderTest {
-    private static OffscreenRenderer renderer;
-
-    @BeforeEach
-    void needGl() {
-        GlTestSupport.assumeGl();
-        if (renderer == null) {
-            renderer = new OffscreenRenderer();
-        }
-    }
-
-    @AfterAll
-    static void close() {
-        if (renderer != null) {
-            renderer.close();
-            renderer = null;
-        }
-    }
+    @RegisterExtension
+    static final SharedRenderer GL = new SharedRenderer();
 
     @ParameterizedTest
     @ValueSource(ints = {0, 1, 2, 3})
@@ -44,7 +26,7 @@ class PartsRenderTest {
             for (BlendMode b : BlendMode.values()) {
                 BindSettings s = BindSettings.defaults().withMethod(m).withBlend(b);
                 for (double angle : new double[]{290, 330}) {
-                    ArmRaise.Result r = ArmRaise.measure(renderer, f, s, true, angle);
+                    ArmRaise.Result r = ArmRaise.measure(GL.get(), f, s, true, angle);
                     String what = "variant " + variant + " " + m + " " + b + " arm to " + angle + ": ";
                     assertTrue(r.strayShare() <= 0.05, what + "stray " + r.strayShare());
                     assertTrue(r.torsoDiff() <= 6, what + "torso changed by " + r.torsoDiff());

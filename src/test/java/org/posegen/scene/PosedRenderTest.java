@@ -6,46 +6,29 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.awt.image.BufferedImage;
 import java.util.Map;
 
-import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.extension.RegisterExtension;
 import org.posegen.skinning.BindSettings;
-import org.posegen.render.OffscreenRenderer;
 import org.posegen.render.RenderStyle;
 import org.posegen.skeleton.BoneData;
 import org.posegen.skeleton.Pose;
 import org.posegen.skeleton.SkeletonData;
 import org.posegen.skinning.SkinningMethod;
-import org.posegen.testutil.GlTestSupport;
+import org.posegen.testutil.SharedRenderer;
 import org.posegen.testutil.TestRigs;
 
 /** The whole path, picture to posed pixels, through a real offscreen OpenGL context. */
 class PosedRenderTest {
-    private static OffscreenRenderer renderer;
+    @RegisterExtension
+    static final SharedRenderer GL = new SharedRenderer();
     private final SkeletonData rig = TestRigs.biped();
     private final BufferedImage picture = TestRigs.pictureOf(rig, 400, 500);
-
-    @BeforeEach
-    void needGl() {
-        GlTestSupport.assumeGl();
-        if (renderer == null) {
-            renderer = new OffscreenRenderer();
-        }
-    }
-
-    @AfterAll
-    static void close() {
-        if (renderer != null) {
-            renderer.close();
-            renderer = null;
-        }
-    }
 
     @Test
     void restPoseRendersThePictureBack() {
         for (SkinningMethod m : SkinningMethod.values()) {
             RiggedCharacter c = RiggedCharacter.bind(picture, rig, BindSettings.defaults().withMethod(m));
-            BufferedImage out = renderer.render(c.mesh(), c.positions(), c.picture(), new RenderStyle(), 1, null);
+            BufferedImage out = GL.get().render(c.mesh(), c.positions(), c.picture(), new RenderStyle(), 1, null);
             assertEquals(400, out.getWidth());
             assertEquals(500, out.getHeight());
             int bad = 0;
@@ -72,9 +55,9 @@ class PosedRenderTest {
     @Test
     void raisingTheArmMovesTheArmsPixelsAndLeavesTheHead() {
         RiggedCharacter c = RiggedCharacter.bind(picture, rig, BindSettings.defaults());
-        BufferedImage rest = renderer.render(c.mesh(), c.positions(), c.picture(), new RenderStyle(), 1, null);
+        BufferedImage rest = GL.get().render(c.mesh(), c.positions(), c.picture(), new RenderStyle(), 1, null);
         c.applyPose(new Pose("up", Map.of("upper_arm_r", 90.0, "lower_arm_r", 90.0)));
-        BufferedImage posed = renderer.render(c.mesh(), c.positions(), c.picture(), new RenderStyle(), 1, null);
+        BufferedImage posed = GL.get().render(c.mesh(), c.positions(), c.picture(), new RenderStyle(), 1, null);
 
         BoneData lower = rig.bone(rig.indexOf("lower_arm_r"));
         int mx = (int) ((lower.startX() + lower.endX()) / 2), my = (int) ((lower.startY() + lower.endY()) / 2);
@@ -104,7 +87,7 @@ class PosedRenderTest {
     void exportKeepsTransparency() {
         RiggedCharacter c = RiggedCharacter.bind(picture, rig, BindSettings.defaults());
         c.applyPose(new Pose("w", Map.of("upper_arm_l", 200.0)));
-        BufferedImage out = renderer.render(c.mesh(), c.positions(), c.picture(), new RenderStyle(), 1, null);
+        BufferedImage out = GL.get().render(c.mesh(), c.positions(), c.picture(), new RenderStyle(), 1, null);
         assertEquals(0, alpha(out, 2, 2), "background stays transparent");
         assertEquals(0, alpha(out, 399, 499));
     }
