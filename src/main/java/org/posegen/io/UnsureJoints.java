@@ -7,6 +7,7 @@ import java.util.List;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
+import org.posegen.skeleton.BoneData;
 import org.posegen.skeleton.SkeletonData;
 import org.posegen.skeleton.fit.UnsureJoint;
 
@@ -19,6 +20,8 @@ final class UnsureJoints {
     /** At most this many entries (a rig's bone ends; more is not a project this program wrote). */
     static final int MAX = 4096;
     private static final List<String> FIELDS = List.of("bone", "at", "point");
+    /** Pixels within which a bone's start and its parent's end are one joint. */
+    private static final double SAME_POINT = 1e-3;
 
     private UnsureJoints() {
     }
@@ -61,15 +64,39 @@ final class UnsureJoints {
                         + " pixels of the picture's corner, as the rig's joints are, got " + Json.brief(e.get("point")));
             }
             UnsureJoint j = new UnsureJoint(bone.asText(), at.equals("start"), p[0], p[1]);
+            long key = joint(rig, j);
             for (int k = 0; k < r.size(); k++) {
-                if (r.get(k).bone().equals(j.bone()) && r.get(k).start() == j.start()) {
+                if (joint(rig, r.get(k)) == key) {
+                    UnsureJoint o = r.get(k);
+                    String same = o.bone().equals(j.bone()) && o.start() == j.start() ? ""
+                            : " as the " + (o.start() ? "start" : "end") + " of '" + o.bone() + "', the same joint";
                     throw new InputException(file, ctx + "the " + at + " of '" + j.bone() + "' is listed twice (also unsure[" + k
-                            + "])");
+                            + "]" + same + ")");
                 }
             }
             r.add(j);
         }
         return r;
+    }
+
+    /**
+     * Which point of the rig {@code j} names, as a number equal for two names of one joint: the start
+     * of a bone that begins where its parent ends is that parent's end (an elbow is the end of the upper
+     * arm and the start of the forearm).
+     */
+    private static long joint(SkeletonData rig, UnsureJoint j) {
+        int b = rig.indexOf(j.bone());
+        if (j.start()) {
+            BoneData d = rig.bone(b);
+            if (d.parent() >= 0) {
+                BoneData p = rig.bone(d.parent());
+                if (Math.hypot(d.startX() - p.endX(), d.startY() - p.endY()) <= SAME_POINT) {
+                    return 2L * d.parent() + 1;
+                }
+            }
+            return 2L * b;
+        }
+        return 2L * b + 1;
     }
 
     /** The JSON list of {@code joints}. */

@@ -101,6 +101,9 @@ class ProjectIOTest extends PoseDocumentTestBase {
                         "\"point\" must be finite"},
                 {"unsuretwice.posegen", good.replace("\"posegen\" : 1", "\"posegen\" : 1, \"unsure\" : [{\"bone\" : \"head\", \"at\" : \"end\", \"point\" : [1, 2]},"
                         + " {\"bone\" : \"head\", \"at\" : \"end\", \"point\" : [3, 4]}]"), "unsure[1]: the end of 'head' is listed twice (also unsure[0])"},
+                {"unsureelbow.posegen", good.replace("\"posegen\" : 1", "\"posegen\" : 1, \"unsure\" : [{\"bone\" : \"upper_arm_l\", \"at\" : \"end\", \"point\" : [1, 2]},"
+                        + " {\"bone\" : \"lower_arm_l\", \"at\" : \"start\", \"point\" : [3, 4]}]"),
+                        "unsure[1]: the start of 'lower_arm_l' is listed twice (also unsure[0] as the end of 'upper_arm_l', the same joint)"},
                 {"unsurefar.posegen", good.replace("\"posegen\" : 1", "\"posegen\" : 1, \"unsure\" : [{\"bone\" : \"head\", \"at\" : \"end\", \"point\" : [1e300, -1e300]}]"),
                         "unsure[0]: \"point\" must be finite numbers within 1000000 pixels"},
                 {"unsurelist.posegen", good.replace("\"posegen\" : 1", "\"posegen\" : 1, \"unsure\" : 5"), "\"unsure\" must be a list"},
