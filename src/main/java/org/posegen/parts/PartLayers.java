@@ -16,7 +16,8 @@ import java.util.List;
  * opaque, that belong to a part drawn in front of it, and that lie inside the part's convex hull or
  * nearer to the part than to the background (up to two pixels) and within the part's half width of it (a torso under the arm that hangs over its side, under
  * a hand on the hip, under the sleeve over its shoulder), plus a ring two pixels wide
- * into any part in front of it, so the seam between neighbours never shows the background. The
+ * into any part in front of it, so the seam between neighbours never shows the background, plus
+ * the back leg's cloth between the legs, under the front leg down to the crotch line ({@link Crotch}). The
  * hidden pixels keep the picture's alpha, so a part never reaches outside the picture's silhouette,
  * and lie behind the parts that cover them, so the rest pose shows the picture unchanged.
  *
@@ -32,13 +33,17 @@ public final class PartLayers {
     private final int[][] boxes; // per part {x, y, width, height} of its texture in picture pixels
     private final int[][] textures;
     private final BitSet[] hidden;
+    private final int[] crotchSibling;
+    private final BitSet[] crotch;
 
-    private PartLayers(int width, int height, int[][] boxes, int[][] textures, BitSet[] hidden) {
+    private PartLayers(int width, int height, int[][] boxes, int[][] textures, BitSet[] hidden, int[] crotchSibling, BitSet[] crotch) {
         this.width = width;
         this.height = height;
         this.boxes = boxes;
         this.textures = textures;
         this.hidden = hidden;
+        this.crotchSibling = crotchSibling;
+        this.crotch = crotch;
     }
 
     /** The layers of a part map over its picture ({@code argb}: straight ARGB, row by row). */
@@ -62,6 +67,9 @@ public final class PartLayers {
         int[][] tex = new int[n][];
         int[][] texBox = new int[n][];
         BitSet[] hid = new BitSet[n];
+        BitSet[] crotch = new BitSet[n];
+        int[] sibling = new int[n];
+        java.util.Arrays.fill(sibling, -1);
         int[][] box = boxes(label, w, h, n);
         boolean[] clear = new boolean[w * h];
         for (int i = 0; i < clear.length; i++) {
@@ -74,6 +82,7 @@ public final class PartLayers {
         }
         for (int p = 0; p < n; p++) {
             hid[p] = new BitSet();
+            crotch[p] = new BitSet();
             if (box[p] == null) {
                 tex[p] = new int[0];
                 texBox[p] = new int[]{0, 0, 0, 0};
@@ -83,6 +92,9 @@ public final class PartLayers {
             hull(label, w, (short) p, box[p], groups, maxAlpha, argb, hp);
             nearer(label, w, h, (short) p, box[p], groups, maxAlpha, argb, toClear, reachMax, hp);
             ring(label, w, h, (short) p, box[p], groups, maxAlpha, argb, hp);
+            BitSet between = new BitSet();
+            sibling[p] = Crotch.mark(label, w, h, (short) p, groups, maxAlpha, argb, between);
+            hp.or(between);
             int x0 = box[p][0], y0 = box[p][1], x1 = box[p][2], y1 = box[p][3];
             for (int i = hp.nextSetBit(0); i >= 0; i = hp.nextSetBit(i + 1)) {
                 int x = i % w, y = i / w;
@@ -139,9 +151,12 @@ public final class PartLayers {
                 int j = (i / w - y0) * bw + i % w - x0;
                 t[j] = (argb[i] & 0xFF000000) | rgb[j];
                 hid[p].set(j);
+                if (between.get(i)) {
+                    crotch[p].set(j);
+                }
             }
         }
-        return new PartLayers(w, h, texBox, tex, hid);
+        return new PartLayers(w, h, texBox, tex, hid, sibling, crotch);
     }
 
     /** Per part the box {x0, y0, x1, y1} (inclusive) of its own pixels, null for an empty part. */
@@ -175,7 +190,7 @@ public final class PartLayers {
                 || (y < h - 1 && PartMapper.colourStep(c, argb[(y + 1) * w + x]) >= PartMapper.INK_EDGE);
     }
 
-    private static boolean coverable(int i, short p, short[] label, PartGroups groups, int maxAlpha, int[] argb) {
+    static boolean coverable(int i, short p, short[] label, PartGroups groups, int maxAlpha, int[] argb) {
         int l = label[i];
         return l >= 0 && l != p && groups.drawRank(l) > groups.drawRank(p) && (argb[i] >>> 24) == maxAlpha;
     }
@@ -383,6 +398,18 @@ public final class PartLayers {
      */
     public BitSet hidden(int p) {
         return hidden[p];
+    }
+
+    /** The sibling part p continues under between the legs ({@link Crotch}), -1 for none. */
+    public int crotchSibling(int p) {
+        return crotchSibling[p];
+    }
+
+    /** Whether picture pixel (x, y) is one part p continues under its {@link #crotchSibling} (a hidden pixel, filled). */
+    public boolean isCrotch(int p, int x, int y) {
+        int[] b = boxes[p];
+        int bx = x - b[0], by = y - b[1];
+        return bx >= 0 && by >= 0 && bx < b[2] && by < b[3] && crotch[p].get(by * b[2] + bx);
     }
 
     /** Whether part p shows picture pixel (x, y) filled, under a part in front of it. */

@@ -31,6 +31,8 @@ public final class PartedCharacter {
      * levels of a part's texture then average the same pixels as those of the whole picture.
      */
     public static final int TEXTURE_ALIGN = 16;
+    /** Distance from a part's own pixels, in pixels, over which its cloth between the legs comes to follow the front leg fully. */
+    static final double CROTCH_RAMP = 8;
     private final RiggedCharacter character;
     private final PartMap map;
     private final PartLayers layers;
@@ -152,9 +154,14 @@ public final class PartedCharacter {
         float[] out = new float[n * nb];
         double[] seg = rig.restSegments(new double[4 * nb]);
         double[] share = new double[groups.partCount()];
+        int sibling = layers.crotchSibling(p);
+        int[] fromOwn = sibling < 0 ? null : distanceFromOwn(p);
         for (int v = 0; v < n; v++) {
             double x = rest[2 * v], y = rest[2 * v + 1];
             shares(p, x, y, share);
+            if (sibling >= 0) {
+                share[sibling] = Math.max(share[sibling], crotchShare(p, x, y, fromOwn));
+            }
             int fv = fullVertexOfGrid[gi[v]];
             double sum = 0;
             int o = v * nb;
@@ -202,6 +209,41 @@ public final class PartedCharacter {
                 }
             }
         }
+    }
+
+    /**
+     * How much of its crotch sibling's bones a vertex of part p at (x, y) takes where p continues
+     * under that sibling between the legs ({@link PartLayers#isCrotch}): rising from 0 at p's own
+     * pixels to 1 at {@link #CROTCH_RAMP} pixels from them, so the cloth between the legs stretches
+     * from the back leg to the front one instead of following the back leg alone; none within p's
+     * joint band, where both sides of the joint take the same shares.
+     */
+    private double crotchShare(int p, double x, double y, int[] fromOwn) {
+        int bx = layers.boxX(p), by = layers.boxY(p), bw = layers.boxWidth(p);
+        double best = 0;
+        for (int dy = -1; dy <= 0; dy++) { // the four pixels round the vertex
+            for (int dx = -1; dx <= 0; dx++) {
+                int px = (int) Math.floor(x) + dx, py = (int) Math.floor(y) + dy;
+                if (layers.isCrotch(p, px, py)) {
+                    double d = fromOwn[(py - by) * bw + px - bx] / (double) Chamfer.UNIT;
+                    best = Math.max(best, Math.min(1, d / CROTCH_RAMP));
+                }
+            }
+        }
+        int parent = map.groups().parentPart(p);
+        return best * (1 - map.bandShare(p, parent, x, y));
+    }
+
+    /** Chamfer distance (in {@link Chamfer#UNIT}s) from part p's own pixels, over its texture box. */
+    private int[] distanceFromOwn(int p) {
+        int bx = layers.boxX(p), by = layers.boxY(p), bw = layers.boxWidth(p), bh = layers.boxHeight(p);
+        boolean[] own = new boolean[bw * bh];
+        for (int y = 0; y < bh; y++) {
+            for (int x = 0; x < bw; x++) {
+                own[y * bw + x] = map.partAt(bx + x, by + y) == p;
+            }
+        }
+        return Chamfer.distance(bw, bh, own);
     }
 
     /** Per part the parts across one of its joints: its parent part and its child parts. */

@@ -1,0 +1,120 @@
+package org.posegen.parts;
+
+import java.util.BitSet;
+
+import org.posegen.skeleton.BoneData;
+
+/**
+ * The cloth between two limbs that leave their parent part side by side (the thighs under the
+ * hips): a part continues under such a sibling drawn in front of it, over the sibling's pixels
+ * above the crotch line and on its own side of the sibling's bone, as a rigger paints the back
+ * thigh's trousers on into the crotch. When the legs spread or stride, the wedge that opens between
+ * the thighs then shows the back leg's cloth instead of the background.
+ *
+ * <p>Two parts are such siblings when they hang off the same part, touch along at least
+ * {@link #MIN_CONTACT} pixels, their first bones point within {@link #MAX_TURN} degrees of each
+ * other and their joints lie closer together than either bone is long (two arms or an arm and a
+ * leg are not). The crotch line lies across the limbs' mean direction at the first background pixel
+ * between their first bones (for a skirt its hem, for trousers the top of the gap between the legs),
+ * or at the bones' ends where no background lies between them. Picture pixels; stateless.
+ */
+final class Crotch {
+    /** Touching 4-neighbour pixel pairs two siblings need (fewer: they only brush). */
+    static final int MIN_CONTACT = 8;
+    /** Largest angle between the siblings' first bones, in degrees. */
+    static final double MAX_TURN = 60;
+
+    private Crotch() {
+    }
+
+    /**
+     * Marks in {@code out} (picture pixel indices) the pixels part p continues under between the
+     * legs: pixels of a sibling drawn in front of it, fully opaque, above the crotch line and on
+     * p's side of the sibling's bone. Returns that sibling (the first, should there be several), -1
+     * for none.
+     */
+    static int mark(short[] label, int w, int h, short p, PartGroups groups, int maxAlpha, int[] argb, BitSet out) {
+        int parent = groups.parentPart(p), found = -1;
+        if (parent < 0) {
+            return -1;
+        }
+        for (int q = 0; q < groups.partCount(); q++) {
+            if (q == p || groups.parentPart(q) != parent || groups.drawRank(q) < groups.drawRank(p)) {
+                continue;
+            }
+            BoneData a = groups.rig().bone(groups.firstBone(p)), b = groups.rig().bone(groups.firstBone(q));
+            double ax = a.endX() - a.startX(), ay = a.endY() - a.startY(), bx = b.endX() - b.startX(), by = b.endY() - b.startY();
+            double la = Math.hypot(ax, ay), lb = Math.hypot(bx, by);
+            if (la == 0 || lb == 0 || (ax * bx + ay * by) / (la * lb) < Math.cos(Math.toRadians(MAX_TURN))
+                    || Math.hypot(b.startX() - a.startX(), b.startY() - a.startY()) >= Math.min(la, lb)
+                    || contact(label, w, h, p, (short) q) < MIN_CONTACT) {
+                continue;
+            }
+            // depth along the limbs' mean direction, from the middle of the two joints
+            double ux = ax / la + bx / lb, uy = ay / la + by / lb, ul = Math.hypot(ux, uy);
+            ux /= ul;
+            uy /= ul;
+            double mx = (a.startX() + b.startX()) / 2, my = (a.startY() + b.startY()) / 2;
+            double[][] quad = {{a.startX(), a.startY()}, {a.endX(), a.endY()}, {b.endX(), b.endY()}, {b.startX(), b.startY()}};
+            double crotch = Math.min((a.endX() - mx) * ux + (a.endY() - my) * uy, (b.endX() - mx) * ux + (b.endY() - my) * uy);
+            int x0 = (int) Math.max(0, Math.floor(Math.min(Math.min(a.startX(), a.endX()), Math.min(b.startX(), b.endX()))));
+            int x1 = (int) Math.min(w - 1, Math.ceil(Math.max(Math.max(a.startX(), a.endX()), Math.max(b.startX(), b.endX()))));
+            int y0 = (int) Math.max(0, Math.floor(Math.min(Math.min(a.startY(), a.endY()), Math.min(b.startY(), b.endY()))));
+            int y1 = (int) Math.min(h - 1, Math.ceil(Math.max(Math.max(a.startY(), a.endY()), Math.max(b.startY(), b.endY()))));
+            for (int y = y0; y <= y1; y++) {
+                for (int x = x0; x <= x1; x++) {
+                    double cx = x + 0.5, cy = y + 0.5;
+                    if (label[y * w + x] < 0 && inside(quad, cx, cy)) {
+                        crotch = Math.min(crotch, (cx - mx) * ux + (cy - my) * uy);
+                    }
+                }
+            }
+            // p's side of q's bone: the side q's joint sees p's joint on
+            double side = Math.signum(bx * (a.startY() - b.startY()) - by * (a.startX() - b.startX()));
+            for (int y = 0; y < h; y++) {
+                for (int x = 0; x < w; x++) {
+                    int i = y * w + x;
+                    if (label[i] != q || !PartLayers.coverable(i, p, label, groups, maxAlpha, argb)) {
+                        continue;
+                    }
+
+                    double cx = x + 0.5, cy = y + 0.5;
+                    if ((cx - mx) * ux + (cy - my) * uy < crotch
+                            && Math.signum(bx * (cy - b.startY()) - by * (cx - b.startX())) == side) {
+                        out.set(i);
+                        found = found < 0 ? q : found;
+                    }
+                }
+            }
+        }
+        return found;
+    }
+
+    /** Number of 4-neighbour pixel pairs with one pixel in part p and the other in part q. */
+    private static int contact(short[] label, int w, int h, short p, short q) {
+        int n = 0;
+        for (int y = 0; y < h; y++) {
+            for (int x = 0; x < w; x++) {
+                int l = label[y * w + x];
+                if (l != p && l != q) {
+                    continue;
+                }
+                int o = l == p ? q : p;
+                n += (x + 1 < w && label[y * w + x + 1] == o ? 1 : 0) + (y + 1 < h && label[(y + 1) * w + x] == o ? 1 : 0);
+            }
+        }
+        return n;
+    }
+
+    /** Even-odd test of (x, y) against a polygon of {x, y} corners. */
+    static boolean inside(double[][] poly, double x, double y) {
+        boolean in = false;
+        for (int i = 0, j = poly.length - 1; i < poly.length; j = i++) {
+            if ((poly[i][1] > y) != (poly[j][1] > y)
+                    && x < (poly[j][0] - poly[i][0]) * (y - poly[i][1]) / (poly[j][1] - poly[i][1]) + poly[i][0]) {
+                in = !in;
+            }
+        }
+        return in;
+    }
+}
