@@ -17,10 +17,14 @@ import org.posegen.skeleton.Pose;
  * premultiplied RGBA) between posed and rest render over the torso's visible pixels farther than
  * 0.3 torso heights from the shoulder and off the arm's rest and posed places. Covered: of the torso
  * pixels the arm covered at rest and no longer covers, the share opaque after the move, and their
- * mean largest-channel difference from the torso drawn alone.
+ * mean largest-channel difference from the torso drawn alone. Torn ({@link #torn}): of the pixels
+ * of what did not move (everything opaque but the raised arm), off the arm's rest and posed places
+ * (each grown by {@link #TORN_MARGIN} px), the ones transparent after the move, as a share of the
+ * arm's area (the same yardstick as stray: a hole the moving arm leaves in the body, which stray
+ * does not count because nothing is opaque there).
  */
 final class ArmRaise {
-    record Result(double strayShare, double torsoDiff, double coveredOpaque, double coveredColourDiff,
+    record Result(double strayShare, double torsoDiff, double coveredOpaque, double coveredColourDiff, double torn,
                   BufferedImage rest, BufferedImage posed) {
     }
 
@@ -76,8 +80,42 @@ final class ArmRaise {
                 }
             }
         }
+        boolean[] still = new boolean[w * h];
+        for (int i = 0; i < still.length; i++) {
+            still[i] = (f.picture.getRGB(i % w, i / w) >>> 24) >= 128 && !f.armR[i];
+        }
         return new Result((double) stray / armArea, torsoSum / torsoCount, (double) coveredOpaque / covered,
-                coveredOpaque == 0 ? 255 : colourSum / coveredOpaque, rest, posed);
+                coveredOpaque == 0 ? 255 : colourSum / coveredOpaque,
+                torn(still, f.armR, turned(f.armR, w, h, f.shoulderX, f.shoulderY, angle), posed), rest, posed);
+    }
+
+    /** The arm's rest and posed places are grown by this many pixels before {@link #torn} counts holes. */
+    static final int TORN_MARGIN = 3;
+
+    /**
+     * The torn share of the class comment: pixels of {@code still} (what did not move) outside the
+     * arm at rest and at its posed place (each grown by {@link #TORN_MARGIN}) that are transparent
+     * (alpha below 128) in {@code posed}, over the arm's area. Masks are per pixel of the render.
+     */
+    static double torn(boolean[] still, boolean[] arm, boolean[] armPosed, BufferedImage posed) {
+        boolean[] holes = tornPixels(still, arm, armPosed, posed);
+        int area = 0, count = 0;
+        for (int i = 0; i < holes.length; i++) {
+            area += arm[i] ? 1 : 0;
+            count += holes[i] ? 1 : 0;
+        }
+        return (double) count / area;
+    }
+
+    /** Where {@link #torn} counts a hole (for pictures of it): same masks, true per torn pixel. */
+    static boolean[] tornPixels(boolean[] still, boolean[] arm, boolean[] armPosed, BufferedImage posed) {
+        int w = posed.getWidth(), h = posed.getHeight();
+        boolean[] rest = dilate(arm, w, h, TORN_MARGIN), moved = dilate(armPosed, w, h, TORN_MARGIN);
+        boolean[] out = new boolean[w * h];
+        for (int i = 0; i < w * h; i++) {
+            out[i] = still[i] && !rest[i] && !moved[i] && (posed.getRGB(i % w, i / w) >>> 24) < 128;
+        }
+        return out;
     }
 
     /** The left arm hangs on the other side of the figure's centre; the torso there is not what moved. */

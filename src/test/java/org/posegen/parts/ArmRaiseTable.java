@@ -27,9 +27,9 @@ public final class ArmRaiseTable {
                         for (BlendMode b : BlendMode.values()) {
                             for (boolean parts : new boolean[]{false, true}) {
                                 ArmRaise.Result res = ArmRaise.measure(r, f, BindSettings.defaults().withMethod(m).withBlend(b), parts, angle);
-                                System.out.printf(Locale.ROOT, "| %d | %.0f | %s %s | %s | %.1f%% | %.2f | %.1f%% | %.0f |%n", v, angle,
+                                System.out.printf(Locale.ROOT, "| %d | %.0f | %s %s | %s | %.1f%% | %.2f | %.1f%% | %.0f | %.1f%% |%n", v, angle,
                                         m.id(), b.name().toLowerCase(Locale.ROOT), parts ? "auto" : "none", 100 * res.strayShare(),
-                                        res.torsoDiff(), 100 * res.coveredOpaque(), res.coveredColourDiff());
+                                        res.torsoDiff(), 100 * res.coveredOpaque(), res.coveredColourDiff(), 100 * res.torn());
                                 if (m == SkinningMethod.CONTOUR && b == BlendMode.LINEAR) {
                                     ImageIO.write(res.posed(), "png", dir.resolve("figure" + v + "-" + (int) angle + "-" + (parts ? "auto" : "none") + ".png").toFile());
                                 }

@@ -32,6 +32,7 @@ class PartsRenderTest {
                     assertTrue(r.torsoDiff() <= 6, what + "torso changed by " + r.torsoDiff());
                     assertTrue(r.coveredOpaque() >= 0.95, what + "uncovered torso opaque " + r.coveredOpaque());
                     assertTrue(r.coveredColourDiff() <= 40, what + "uncovered torso colour off by " + r.coveredColourDiff());
+                    assertTrue(r.torn() <= 0.05, what + "body torn open by " + r.torn() + " of the arm's area");
                 }
             }
         }

@@ -20,7 +20,10 @@ import org.posegen.skinning.SkinningMethod;
  * each automatic part's overlap with the true one (intersection over union), and stray pixels as in
  * {@link ArmRaise}: pixels opaque after the move outside the rest silhouette (grown by 1 px) and
  * outside the true arm (upper arm and forearm with hand of that side) turned about the shoulder to
- * its posed place (grown by 2 px), as a share of the true arm's area.
+ * its posed place (grown by 2 px), as a share of the true arm's area; and torn pixels as in
+ * {@link ArmRaise#torn}: of the pixels the truth gives to the parts that did not move (all but that
+ * arm), off the true arm at rest and at its posed place, the ones transparent after the move, as a
+ * share of the true arm's area.
  */
 final class RealDrawings {
     /**
@@ -29,6 +32,10 @@ final class RealDrawings {
      * it is raised to (degrees counter-clockwise, 270 = hanging).
      */
     record Case(String file, String what, double[] joints, String upperArm, double angle) {
+        /** The same drawing with the arm raised to {@code degrees} instead. */
+        Case raisedTo(double degrees) {
+            return new Case(file, what, joints, upperArm, degrees);
+        }
     }
 
     static final Case[] CASES = {
@@ -53,7 +60,8 @@ final class RealDrawings {
      * Stray share, each part's intersection over union with the truth (by part number), that of each
      * whole arm (upper arm and forearm with hand together, by side "l" and "r"), the renders.
      */
-    record Result(double stray, double[] iou, Map<String, Double> arms, BufferedImage rest, BufferedImage posed) {
+    record Result(double stray, double torn, double[] iou, Map<String, Double> arms, BufferedImage rest, BufferedImage posed,
+                  boolean[] tornPixels) {
         double armIou(String side) {
             return arms.get(side);
         }
@@ -124,17 +132,18 @@ final class RealDrawings {
         PartGroups g = map.groups();
         int pu = g.partOf(upper), pf = g.partOf(rig.bone(upper).parent() < 0 ? upper : childOf(rig, upper));
         short[] truth = RealDrawingTruth.labels(k, c.picture(), g);
-        boolean[] arm = new boolean[w * h], sil = new boolean[w * h];
+        boolean[] arm = new boolean[w * h], sil = new boolean[w * h], still = new boolean[w * h];
         int area = 0;
         for (int i = 0; i < w * h; i++) {
             int l = truth[i];
             arm[i] = l == pu || l == pf;
-            area += arm[i] ? 1 : 0;
             sil[i] = (c.picture().getRGB(i % w, i / w) >>> 24) >= 128;
+            still[i] = sil[i] && !arm[i];
+            area += arm[i] ? 1 : 0;
         }
         // ArmRaise.turned turns from hanging (270°); here from the arm's own rest angle
-        boolean[] armPosed = ArmRaise.dilate(ArmRaise.turned(arm, w, h, rig.bone(upper).startX(), rig.bone(upper).startY(),
-                270 + k.angle() - restAngle), w, h, 2);
+        boolean[] armTurned = ArmRaise.turned(arm, w, h, rig.bone(upper).startX(), rig.bone(upper).startY(), 270 + k.angle() - restAngle);
+        boolean[] armPosed = ArmRaise.dilate(armTurned, w, h, 2);
         sil = ArmRaise.dilate(sil, w, h, 1);
         int stray = 0;
         for (int i = 0; i < w * h; i++) {
@@ -152,7 +161,8 @@ final class RealDrawings {
             }
             arms.put(side, iou(a, t, 2)[1]);
         }
-        return new Result((double) stray / area, iou(map.labels(), truth, g.partCount()), arms, rest, posed);
+        return new Result((double) stray / area, ArmRaise.torn(still, arm, armTurned, posed), iou(map.labels(), truth, g.partCount()), arms,
+                rest, posed, ArmRaise.tornPixels(still, arm, armTurned, posed));
     }
 
     /** Per part the pixels both maps give it over the pixels either gives it. */
