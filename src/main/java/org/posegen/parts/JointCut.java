@@ -11,11 +11,16 @@ import org.posegen.skeleton.SkeletonData;
  * band plus {@link #REACH} of the limb's half widths from the joint may change. The cut separates the
  * limb's seeds (the cells within half its half width of its bones past the blend band, the cells next
  * to the parts hanging off it, its cells on the rim of that disk) from the body's (its core, see
- * {@link TorsoCore}, and its cells on the rim). A step between two cells costs its length (the
- * 8-neighbour weights that make a cut's cost its length in any direction) divided by
+ * {@link TorsoCore}, its cells on the rim, and its cells next to another part, such as the head,
+ * behind the line through the joint across the limb's first bone). The last keep the cut from
+ * ending on the neck: behind its joint a limb never borders another part, the body lies between,
+ * and a cut that reached the head's boundary there would run for free along it and hand the limb
+ * the chest between the collar and the sleeve (a fitted rig's shoulders, flat and low with the
+ * spine ending at them, leave the core far below the collar). A step between two cells costs its
+ * length (the 8-neighbour weights that make a cut's cost its length in any direction) divided by
  * {@code 1 + LINE_DISCOUNT * colour step}: the cut follows a drawn line or a change of colour where
  * there is one, and where there is none (a sleeve of the shirt's colour, no seam) it is the shortest
- * way across, straight over the arm at the armpit. Within the blend band the body takes no seed, so
+ * way across, straight over the arm at the armpit. Within the blend band the core seeds nothing, so
  * the cut may cross it: the band's shared weights keep the joint closed. A limb drawn behind the body
  * (a leg) meets it under the body's own outline, which the grown map already follows, and the head
  * (no part hangs off it) keeps its neck. Lengths in picture pixels; works on the calling thread.
@@ -96,6 +101,8 @@ final class JointCut {
                             && y + GridMinCut.DY[k] < lh && inside[(y + GridMinCut.DY[k]) * lw + x + GridMinCut.DX[k]];
                     if (l > 0 && l != p && hangsOff(groups, l, p)) {
                         seed = 1; // next to a part hanging off this one: stays joined to it
+                    } else if (l > 0 && l != p && behind(g, x0 + x, y0 + y, j, groups, p)) {
+                        seed = -1; // next to another part on the body's side of the joint: the body lies between
                     } else if (!member && g.opaque[d] && (l == 0 || l == p)) {
                         seed = label[c] == p ? 1 : -1; // on the rim: keeps its part
                     }
@@ -154,6 +161,12 @@ final class JointCut {
             }
         }
         return any;
+    }
+
+    /** True when grid cell (cx, cy) lies behind the line through joint j across part p's first bone. */
+    private static boolean behind(PartGrid g, int cx, int cy, double[] j, PartGroups groups, int p) {
+        BoneData d = groups.rig().bone(groups.firstBone(p));
+        return ((cx + 0.5) * g.factor - j[0]) * (d.endX() - d.startX()) + ((cy + 0.5) * g.factor - j[1]) * (d.endY() - d.startY()) < 0;
     }
 
     /** True when part l hangs off part p (p is among its ancestors). */
