@@ -40,6 +40,40 @@ final class ArmRaise {
         return r.render(c.mesh(), c.positions(), c.picture(), null, 1, null);
     }
 
+    /** Stray and torn shares of {@link #raise}, each over the arm's area. */
+    record Raise(double stray, double torn) {
+    }
+
+    /**
+     * Raises the right upper arm of {@code c} (parted by {@code pc}, or one mesh when null) from its
+     * own rest angle to {@code angle} (degrees counter-clockwise, 270 = hanging) and measures the
+     * posed render against {@code arm}, the true right arm in the picture's pixels: stray as in the
+     * class comment (the arm turned about the upper arm bone's start) and {@link #torn} (what did not
+     * move: the picture's opaque pixels off the arm).
+     */
+    static Raise raise(OffscreenRenderer r, RiggedCharacter c, PartedCharacter pc, boolean[] arm, double angle) {
+        org.posegen.skeleton.BoneData upper = c.rig().bone(c.rig().indexOf("upper_arm_r"));
+        double restAngle = Math.toDegrees(Math.atan2(-(upper.endY() - upper.startY()), upper.endX() - upper.startX()));
+        c.applyPose(new Pose("raise", Map.of("upper_arm_r", angle)));
+        BufferedImage posed = render(r, c, pc);
+        BufferedImage picture = c.picture();
+        int w = picture.getWidth(), h = picture.getHeight();
+        boolean[] armTurned = turned(arm, w, h, upper.startX(), upper.startY(), 270 + angle - restAngle);
+        boolean[] armPosed = dilate(armTurned, w, h, 2);
+        boolean[] sil = new boolean[w * h], still = new boolean[w * h];
+        int area = 0, stray = 0;
+        for (int i = 0; i < w * h; i++) {
+            sil[i] = (picture.getRGB(i % w, i / w) >>> 24) >= 128;
+            still[i] = sil[i] && !arm[i];
+            area += arm[i] ? 1 : 0;
+        }
+        sil = dilate(sil, w, h, 1);
+        for (int i = 0; i < w * h; i++) {
+            stray += (posed.getRGB(i % w, i / w) >>> 24) >= 128 && !sil[i] && !armPosed[i] ? 1 : 0;
+        }
+        return new Raise((double) stray / area, torn(still, arm, armTurned, posed));
+    }
+
     static Result measure(OffscreenRenderer r, HangingArmFigure f, BindSettings settings, boolean parts, double angle) {
         RiggedCharacter c = RiggedCharacter.bind(f.picture, f.rig, settings);
         PartedCharacter pc = parts ? PartedCharacter.of(c) : null;

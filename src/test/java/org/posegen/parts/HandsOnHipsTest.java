@@ -2,15 +2,10 @@ package org.posegen.parts;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.awt.image.BufferedImage;
-import java.util.Map;
-
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.posegen.render.OffscreenRenderer;
 import org.posegen.scene.RiggedCharacter;
-import org.posegen.skeleton.BoneData;
-import org.posegen.skeleton.Pose;
 import org.posegen.skinning.BindSettings;
 import org.posegen.skinning.SkinningMethod;
 import org.posegen.testutil.GlTestSupport;
@@ -64,24 +59,6 @@ class HandsOnHipsTest {
     /** Stray pixels after raising the right arm to 330 degrees, as a share of the arm's area (as in {@link ArmRaise}). */
     private static double stray(OffscreenRenderer r, HandsOnHipsFigure f, boolean withParts) {
         RiggedCharacter c = character(f);
-        PartedCharacter pc = withParts ? PartedCharacter.of(c, Parts.map(c)) : null;
-        BoneData upper = f.rig.bone(f.rig.indexOf("upper_arm_r"));
-        double restAngle = Math.toDegrees(Math.atan2(-(upper.endY() - upper.startY()), upper.endX() - upper.startX()));
-        double raised = 330;
-        c.applyPose(new Pose("raise", Map.of("upper_arm_r", raised)));
-        BufferedImage posed = ArmRaise.render(r, c, pc);
-        int w = f.width, h = f.height;
-        boolean[] armPosed = ArmRaise.dilate(ArmRaise.turned(f.armR, w, h, f.shoulderX, f.shoulderY, 270 + raised - restAngle), w, h, 2);
-        boolean[] sil = new boolean[w * h];
-        int area = 0, stray = 0;
-        for (int i = 0; i < w * h; i++) {
-            sil[i] = (f.picture.getRGB(i % w, i / w) >>> 24) >= 128;
-            area += f.armR[i] ? 1 : 0;
-        }
-        sil = ArmRaise.dilate(sil, w, h, 1);
-        for (int i = 0; i < w * h; i++) {
-            stray += (posed.getRGB(i % w, i / w) >>> 24) >= 128 && !sil[i] && !armPosed[i] ? 1 : 0;
-        }
-        return (double) stray / area;
+        return ArmRaise.raise(r, c, withParts ? PartedCharacter.of(c, Parts.map(c)) : null, f.armR, 330).stray();
     }
 }
