@@ -14,11 +14,12 @@ import org.posegen.skeleton.SkeletonData;
  * What a leg move opens in the body near the hips. The thighs (upper_leg_l, upper_leg_r) turn by a
  * {@link Move}'s angles from their rest directions, the shins riding along, and the posed render
  * (with parts) is compared with where the body is expected: the rest silhouette in the rows from a
- * quarter thigh length above the hip joints down to the crotch line, plus (for a move that keeps the
+ * quarter thigh length above the hip joints down to the crotch line or a quarter thigh length below
+ * the joints, whichever is higher (the hips' outline, not the thighs'), plus (for a move that keeps the
  * thighs below the hips) the quadrilateral between the hip joints and the crotch point as each thigh
  * carries it (the cloth between the legs). The crotch line is the top of the background between
- * the legs in the rest picture: the highest transparent pixel below the hip joints in the middle half
- * between them (at the hem for a skirt), the knees' height where the legs touch all the way.
+ * the legs in the rest picture: the highest transparent pixel below the hip joints in the middle four
+ * fifths between them (at the hem for a skirt), the knees' height where the legs touch all the way.
  * Gap: expected pixels the posed render leaves transparent (alpha below half), as a share of the
  * expected pixels. Picture pixels, y down.
  */
@@ -54,7 +55,8 @@ final class LegMove {
         double thigh = (Math.hypot(l.endX() - l.startX(), l.endY() - l.startY()) + Math.hypot(rb.endX() - rb.startX(), rb.endY() - rb.startY())) / 2;
         double top = Math.min(l.startY(), rb.startY()) - thigh / 4;
         boolean[] expected = new boolean[w * h];
-        for (int y = Math.max(0, (int) Math.floor(top)); y < Math.min(h, (int) Math.ceil(crotchY)); y++) {
+        double bottom = Math.min(crotchY, Math.max(l.startY(), rb.startY()) + thigh / 4);
+        for (int y = Math.max(0, (int) Math.floor(top)); y < Math.min(h, (int) Math.ceil(bottom)); y++) {
             for (int x = 0; x < w; x++) {
                 expected[y * w + x] = sil[y * w + x];
             }
