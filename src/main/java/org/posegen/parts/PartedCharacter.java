@@ -20,7 +20,9 @@ import org.posegen.skinning.Weights;
  * weights restricted to the part's own bones, plus, near a joint, the bones of the part on the other
  * side of it by the joint's {@link PartMap#bandShare band share}: moving the arm cannot move the
  * torso away from the shoulder, while a shoulder or an elbow still blends, both sides of the joint
- * taking the same weights within the band so the joint does not open. Parts are drawn from back
+ * taking the same weights within the band so the joint does not open; above a leg's joint the leg's
+ * weights pass to the hip ({@link LegHinge}), and the back leg's cloth between the legs takes the
+ * front leg's bones too ({@link #crotchShare}). Parts are drawn from back
  * to front by {@link PartGroups#drawOrder()}, each part's triangles in its bones' draw order.
  *
  * <p>Poses are set on the character's skeleton; {@link #deform()} moves every part. Not thread-safe.
@@ -46,6 +48,7 @@ public final class PartedCharacter {
     private final int[] textureX;
     private final int[] textureY;
     private final int[][] joined;
+    private final LegHinge hinge;
 
     private PartedCharacter(RiggedCharacter c, PartMap map, PartLayers layers) {
         this.character = c;
@@ -62,6 +65,7 @@ public final class PartedCharacter {
         textureX = new int[n];
         textureY = new int[n];
         joined = joined(map.groups());
+        hinge = LegHinge.of(map, layers);
         CanvasMesh full = c.mesh();
         int w = map.width(), h = map.height();
         int[] fullVertexOfGrid = new int[(full.columns() + 1) * (full.rows() + 1)];
@@ -156,6 +160,7 @@ public final class PartedCharacter {
         double[] share = new double[groups.partCount()];
         int sibling = layers.crotchSibling(p);
         int[] fromOwn = sibling < 0 ? null : distanceFromOwn(p);
+        double[] row = new double[nb];
         for (int v = 0; v < n; v++) {
             double x = rest[2 * v], y = rest[2 * v + 1];
             shares(p, x, y, share);
@@ -167,7 +172,11 @@ public final class PartedCharacter {
             int o = v * nb;
             if (fv >= 0) {
                 for (int b = 0; b < nb; b++) {
-                    double wb = src[fv * nb + b] * share[groups.partOf(b)];
+                    row[b] = src[fv * nb + b];
+                }
+                hinge.apply(x, y, row);
+                for (int b = 0; b < nb; b++) {
+                    double wb = row[b] * share[groups.partOf(b)];
                     out[o + b] = (float) wb;
                     sum += wb;
                 }

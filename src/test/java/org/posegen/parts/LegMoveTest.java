@@ -11,13 +11,13 @@ import org.posegen.testutil.SharedRenderer;
  * When the legs spread (as in {@code cheer}) or stride (as in {@code walk}), the body does not open
  * between them: on the synthetic figures in trousers, skirt and shorts, the default character and
  * the real drawings with hand-placed and fitted rigs, at most {@link #MAX_GAP} of the expected body
- * near the hips ({@link LegMove}) is left transparent with parts (before {@link Crotch}: up to 10.6 %).
+ * near the hips ({@link LegMove}) is left transparent with parts (before {@link Crotch} and {@link LegHinge}: up to 11.6 %).
  */
 class LegMoveTest {
     @RegisterExtension
     static final SharedRenderer GL = new SharedRenderer();
 
-    /** Largest gap share for a spread or a stride (the worst measured: 3.5 %, the checked shorts' stride, whose hem dips below the rest one between the legs). */
+    /** Largest gap share for a spread or a stride (the worst measured: 3.0 %, the checked shorts' stride, whose hem dips below the rest one between the legs). */
     static final double MAX_GAP = 0.04;
 
     @Test
