@@ -208,12 +208,9 @@ public final class DocumentLoader {
         if (p.weights() != null) {
             try {
                 w = WeightsIO.fromJson(file, p.weights(), p.rig(), m);
-            } catch (InputException e) {
-                if (picture == null) {
-                    throw e;
-                }
+            } catch (InputException e) { // a picture changed since, or a damaged block: the project opens without them
                 notice = "The painted weights of " + file.getFileName() + " do not fit " + pic.getFileName()
-                        + "; the weights are computed afresh";
+                        + (picture == null ? " (" + reason(file, e) + ")" : "") + "; the weights are computed afresh";
             }
         }
         Timeline clip = p.clip() != null ? p.clip() : Timeline.empty(null);
@@ -228,16 +225,20 @@ public final class DocumentLoader {
                             + " joins them): " + String.join(", ", scattered.subList(0, Math.min(3, scattered.size())))
                             + (scattered.size() > 3 ? ", ..." : "") + " in " + file.getFileName();
                 }
-            } catch (InputException e) {
-                if (picture == null) {
-                    throw e;
-                }
+            } catch (InputException e) { // as the weights: the rig, pose and clip are still the user's
                 notice = (notice == null ? "" : notice + ". ") + "The part map of " + file.getFileName() + " does not fit "
-                        + pic.getFileName() + "; the parts are found afresh";
+                        + pic.getFileName() + (picture == null ? " (" + reason(file, e) + ")" : "")
+                        + "; the parts are found afresh, and saving replaces it";
             }
         }
         return new Opened(new DocumentState(img, pic, m, p.rig(), p.settings(), pose), w, clip, p.parts(), labels,
                 FitCheck.of(p.unsure()), notice);
+    }
+
+    /** The problem {@code e} names in {@code file}, without the file's name it starts with. */
+    private static String reason(Path file, InputException e) {
+        String m = e.getMessage(), prefix = file + ": ";
+        return m.startsWith(prefix) ? m.substring(prefix.length()) : m;
     }
 
     /**

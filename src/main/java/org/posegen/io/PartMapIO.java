@@ -67,7 +67,11 @@ public final class PartMapIO {
         }
         int w = picture.getWidth(), h = picture.getHeight();
         JsonNode wn = Json.field(file, node, "width", CTX), hn = Json.field(file, node, "height", CTX);
-        if (!wn.isIntegralNumber() || !hn.isIntegralNumber() || wn.asLong() != w || hn.asLong() != h) {
+        if (!wn.isIntegralNumber() || !hn.isIntegralNumber()) {
+            throw new InputException(file, CTX + "\"width\" and \"height\" must be whole numbers of pixels, got "
+                    + Json.brief(wn) + " and " + Json.brief(hn));
+        }
+        if (wn.asLong() != w || hn.asLong() != h) {
             throw new InputException(file, CTX + "made for a " + Json.brief(wn) + "x" + Json.brief(hn) + " picture, the picture is "
                     + w + "x" + h);
         }

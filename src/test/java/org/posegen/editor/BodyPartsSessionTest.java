@@ -220,19 +220,35 @@ class BodyPartsSessionTest extends PoseDocumentTestBase {
     }
 
     @Test
-    void aDamagedPartMapNamesTheProjectFile() throws Exception {
+    void aDamagedPartMapOpensTheProjectWithTheAutomaticMapAndANoticeNamingTheProblem() throws Exception {
         model.parts().setOn(true);
         Path file = dir.resolve("damaged.posegen");
         model.loader().saveProject(file);
+        byte[] saved = Files.readAllBytes(file);
         ObjectNode root = (ObjectNode) Json.read(file);
         ((ObjectNode) root.get("parts").get("map")).put("width", 399);
+        ((ObjectNode) root.get("skinning")).put("method", "contour");
         Files.write(file, Json.bytes(root));
-        InputException e = assertThrows(InputException.class, () -> model.loader().openProject(file));
-        assertTrue(e.getMessage().contains("damaged.posegen") && e.getMessage().contains("399x500"), e.getMessage());
+        byte[] damaged = Files.readAllBytes(file);
+        model.takeNotice();
+        model.loader().openProject(file);
+        String notice = model.takeNotice();
+        assertNotNull(notice, "the dropped map is told");
+        assertTrue(notice.contains("damaged.posegen") && notice.contains("399x500") && notice.contains("found afresh"), notice);
+        assertTrue(model.parts().on(), "the project's parts setting is kept");
+        assertNull(model.document().partLabels(model.document().partKey()), "the automatic map is used");
+        assertEquals(org.posegen.skinning.SkinningMethod.CONTOUR, model.settings().method(), "the rest of the project is the user's");
+        assertArrayEquals(damaged, Files.readAllBytes(file), "opening does not touch the file");
+        assertFalse(java.util.Arrays.equals(saved, damaged));
+        ((ObjectNode) root.get("parts").get("map")).put("width", 400.0);
+        Files.write(file, Json.bytes(root));
+        model.loader().openProject(file);
+        notice = model.takeNotice();
+        assertTrue(notice != null && notice.contains("must be whole numbers"), notice);
         ((ObjectNode) root.get("parts").get("map")).put("width", 400);
         ((ObjectNode) root.get("parts")).put("mode", "sometimes");
         Files.write(file, Json.bytes(root));
-        e = assertThrows(InputException.class, () -> model.loader().openProject(file));
+        InputException e = assertThrows(InputException.class, () -> model.loader().openProject(file));
         assertTrue(e.getMessage().contains("\"mode\" must be auto or none"), e.getMessage());
         assertTrue(model.parts().on(), "a failed open leaves the session as it was");
     }
