@@ -175,8 +175,6 @@ class BadFilesGuiTest extends ScriptedWindowGuiTest {
         m.put("pose angle out of range", write("spin.posegen",
                 project.apply("").replace("\"angles\": {}", "\"angles\": {\"head\": 1e308}")));
         m.put("weights not a map", write("weights.posegen", project.apply(", \"weights\": 5")));
-        m.put("weights garbage", write("weights2.posegen", project.apply(
-                ", \"weights\": {\"encoding\": \"sparse-f32-deflate-base64\", \"data\": \"!!!\"}")));
         m.put("unknown field", write("extra.posegen", project.apply(", \"surprise\": true")));
         m.put("picture is a FIFO", write("fifo-picture.posegen", project.apply("").replace(pic, fifo("pic-pipe.png").toString())));
         m.put("picture corrupt", write("corrupt-picture.posegen", project.apply("").replace(pic,
@@ -216,6 +214,25 @@ class BadFilesGuiTest extends ScriptedWindowGuiTest {
         gui.idle();
         assertOneDialogNaming(other, "a dropped text file");
         assertUntouched(before, "a dropped text file");
+    }
+
+    @Test
+    void aProjectWhosePaintedWeightsAreDamagedOpensWithANoticeInsteadOfARefusal() throws Exception {
+        Path good = write("good.png", Files.readAllBytes(Home.defaultPicture()));
+        String rig = Files.readString(Home.defaultRig());
+        Path f = write("weights2.posegen", "{\"posegen\": 1, \"picture\": \"" + good.toString().replace("\\", "/") + "\", \"rig\": "
+                + rig + ", \"skinning\": {\"method\": \"contour\", \"sigma\": null}, \"pose\": {\"name\": \"p\", \"angles\": {}},"
+                + " \"weights\": {\"encoding\": \"sparse-f32-deflate-base64\", \"data\": \"!!!\"}}");
+        byte[] bytes = Files.readAllBytes(f);
+        gui.prompts.answer(f);
+        gui.perform("file.open");
+        assertTrue(gui.prompts.failures.isEmpty(), "no refusal: " + gui.prompts.failures);
+        assertEquals(f, GuiDriver.get(() -> gui.model().projectFile()), "the project is open");
+        gui.waitFor("the notice names the weights and the file", () -> {
+            String hint = gui.window.statusBar().hintText();
+            return hint.contains("painted weights of weights2.posegen") && hint.contains("computed afresh");
+        }, 5_000);
+        assertArrayEquals(bytes, Files.readAllBytes(f), "the file is untouched");
     }
 
     @Test
