@@ -219,6 +219,22 @@ public final class PartLayers {
         if (hull.length < 3) {
             return;
         }
+        int bw = box[2] - box[0] + 1, bh = box[3] - box[1] + 1;
+        int[] rowLo = new int[bh], rowHi = new int[bh], colLo = new int[bw], colHi = new int[bw];
+        Arrays.fill(rowLo, Integer.MAX_VALUE);
+        Arrays.fill(rowHi, Integer.MIN_VALUE);
+        Arrays.fill(colLo, Integer.MAX_VALUE);
+        Arrays.fill(colHi, Integer.MIN_VALUE);
+        for (int y = box[1]; y <= box[3]; y++) {
+            for (int x = box[0]; x <= box[2]; x++) {
+                if (label[y * w + x] == p) {
+                    rowLo[y - box[1]] = Math.min(rowLo[y - box[1]], x);
+                    rowHi[y - box[1]] = Math.max(rowHi[y - box[1]], x);
+                    colLo[x - box[0]] = Math.min(colLo[x - box[0]], y);
+                    colHi[x - box[0]] = Math.max(colHi[x - box[0]], y);
+                }
+            }
+        }
         for (int y = box[1]; y <= box[3]; y++) {
             double cy = y + 0.5, xl = Double.POSITIVE_INFINITY, xr = Double.NEGATIVE_INFINITY;
             for (int k = 0; k < hull.length; k++) {
@@ -233,32 +249,16 @@ public final class PartLayers {
             int from = Math.max(box[0], (int) Math.ceil(xl - 0.5)), to = Math.min(box[2], (int) Math.floor(xr - 0.5));
             for (int x = from; x <= to; x++) {
                 int i = y * w + x;
-                if (coverable(i, p, label, groups, maxAlpha, argb) && enclosed(label, w, p, box, x, y)) {
+                // only a notch the part runs round (own pixels on both sides along the row or the
+                // column: the torso above and below an arm along its side), not a corner of the hull
+                // that sticks out (a shoulder cut wider than the side below would hang past that side
+                // as a spike once the arm is raised)
+                boolean enclosed = (rowLo[y - box[1]] < x && x < rowHi[y - box[1]]) || (colLo[x - box[0]] < y && y < colHi[x - box[0]]);
+                if (enclosed && coverable(i, p, label, groups, maxAlpha, argb)) {
                     out.set(i);
                 }
             }
         }
-    }
-
-    /**
-     * Whether part p has own pixels on both sides of (x, y) along its row or along its column: the
-     * hull closes a notch the part runs round (the torso above and below an arm along its side), not a
-     * corner of it that sticks out (a shoulder cut wider than the side below, which would hang past
-     * that side as a spike once the arm is raised).
-     */
-    private static boolean enclosed(short[] label, int w, short p, int[] box, int x, int y) {
-        return (own(label, w, p, box[0], x - 1, y, -1, 0) && own(label, w, p, box[2], x + 1, y, 1, 0))
-                || (own(label, w, p, box[1], x, y - 1, 0, -1) && own(label, w, p, box[3], x, y + 1, 0, 1));
-    }
-
-    /** Whether a pixel of part p lies from (x, y) on in steps (dx, dy) up to the box edge {@code end} (x or y). */
-    private static boolean own(short[] label, int w, short p, int end, int x, int y, int dx, int dy) {
-        for (; dx != 0 ? (dx < 0 ? x >= end : x <= end) : (dy < 0 ? y >= end : y <= end); x += dx, y += dy) {
-            if (label[y * w + x] == p) {
-                return true;
-            }
-        }
-        return false;
     }
 
     /**
