@@ -155,6 +155,7 @@ public final class PartLayers {
                     crotch[p].set(j);
                 }
             }
+            HiddenOutline.draw(t, hid[p], x0, y0, bw, bh, label, argb, w, groups, (short) p, maxAlpha);
         }
         return new PartLayers(w, h, texBox, tex, hid, sibling, crotch);
     }

@@ -94,11 +94,35 @@ class HiddenFillTest {
             band++;
         }
         BitSet hidden = layers.hidden(p); // indexed over the part's texture box, as its texture
-        int dark = 0;
+        int dark = 0, counted = 0;
         for (int i = hidden.nextSetBit(0); i >= 0; i = hidden.nextSetBit(i + 1)) {
-            dark += luminance(layers.texture(p)[i]) < 16 * band ? 1 : 0;
+            if (!atTheEnd(map, layers, p, i)) {
+                dark += luminance(layers.texture(p)[i]) < 16 * band ? 1 : 0;
+                counted++;
+            }
         }
-        return (double) dark / hidden.cardinality();
+        return (double) dark / counted;
+    }
+
+    /**
+     * Whether texture pixel i of part p lies within {@link #LINE_REACH} of where the part's texture
+     * ends (a pixel neither its own nor hidden): there {@link HiddenOutline} draws the part's outline on
+     * purpose, which is not a line copied into the fill.
+     */
+    private static boolean atTheEnd(PartMap map, PartLayers layers, int p, int i) {
+        int bw = layers.boxWidth(p), bh = layers.boxHeight(p), bx = i % bw, by = i / bw;
+        for (int y = by - LINE_REACH; y <= by + LINE_REACH; y++) {
+            for (int x = bx - LINE_REACH; x <= bx + LINE_REACH; x++) {
+                if (x < 0 || y < 0 || x >= bw || y >= bh) {
+                    return true;
+                }
+                int px = layers.boxX(p) + x, py = layers.boxY(p) + y;
+                if (map.labels()[py * map.width() + px] != p && !layers.hidden(p).get(y * bw + x)) {
+                    return true;
+                }
+            }
+        }
+        return false;
     }
 
     private static boolean nearLine(int[] argb, int w, int h, int x, int y) {
