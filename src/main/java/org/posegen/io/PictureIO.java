@@ -47,7 +47,11 @@ public final class PictureIO {
                 if (w <= 0 || h <= 0) {
                     throw new InputException(file, "has no pixels (" + w + "x" + h + ")");
                 }
-                if (w > MAX_SIDE || h > MAX_SIDE || (long) w * h > MAX_PIXELS) {
+                if (w > MAX_SIDE || h > MAX_SIDE) { // a long thin strip may have few pixels: name the side
+                    throw new InputException(file, "is too large: " + w + "x" + h + " pixels, " + Math.max(w, h)
+                            + " on its longer side (at most " + MAX_SIDE + " per side and " + (MAX_PIXELS >> 20) + " megapixels)");
+                }
+                if ((long) w * h > MAX_PIXELS) {
                     throw new InputException(file, "is too large: " + w + "x" + h + " pixels, "
                             + Math.round((double) w * h / (1 << 20)) + " megapixels (at most "
                             + MAX_SIDE + " per side and " + (MAX_PIXELS >> 20) + " megapixels)");

@@ -148,6 +148,21 @@ class PictureIOTest {
     }
 
     @Test
+    void aLongThinStripIsRefusedForItsSideNotItsFewPixels() throws IOException {
+        ByteArrayOutputStream bo = new ByteArrayOutputStream();
+        ImageIO.write(new BufferedImage(1, 1, BufferedImage.TYPE_INT_ARGB), "png", bo);
+        byte[] png = bo.toByteArray();
+        java.nio.ByteBuffer.wrap(png, 16, 8).putInt(2).putInt(40000);
+        java.util.zip.CRC32 crc = new java.util.zip.CRC32();
+        crc.update(png, 12, 17);
+        java.nio.ByteBuffer.wrap(png, 29, 4).putInt((int) crc.getValue());
+        Path f = Files.write(dir.resolve("strip.png"), png);
+        InputException e = assertThrows(InputException.class, () -> PictureIO.read(f));
+        assertTrue(e.getMessage().contains("2x40000 pixels, 40000 on its longer side (at most " + PictureIO.MAX_SIDE + " per side"),
+                e.getMessage());
+    }
+
+    @Test
     void missingFolderForOutputIsNamedAndNothingIsWritten() {
         Path f = dir.resolve("no/such/dir/x.png");
         InputException e = assertThrows(InputException.class,
