@@ -19,6 +19,7 @@ import org.posegen.mesh.CanvasMesh;
 import org.posegen.parts.PartGroups;
 import org.posegen.parts.PartMap;
 import org.posegen.parts.PartPieces;
+import org.posegen.parts.PartSides;
 import org.posegen.skeleton.LocalPose;
 import org.posegen.skeleton.SkeletonData;
 import org.posegen.skeleton.SkeletonEdits;
@@ -217,8 +218,15 @@ public final class DocumentLoader {
         short[] labels = null;
         if (p.partMap() != null) {
             try {
-                List<String> names = PartGroups.of(p.rig()).names();
+                PartGroups groups = PartGroups.of(p.rig());
+                List<String> names = groups.names();
                 labels = PartMapIO.labels(file, p.partMap(), names, img);
+                List<String> swapped = PartSides.swapped(labels, img.getWidth(), groups);
+                if (!swapped.isEmpty()) {
+                    notice = (notice == null ? "" : notice + ". ") + "Parts lying on the other side from their bones (left and"
+                            + " right swapped?), they follow the other limb when posed: " + String.join(", ", swapped)
+                            + " in " + file.getFileName();
+                }
                 List<String> scattered = PartPieces.scattered(labels, img.getWidth(), img.getHeight(), names);
                 if (!scattered.isEmpty()) {
                     notice = (notice == null ? "" : notice + ". ") + "Parts in many pieces, they come apart when posed (part brush"

@@ -279,4 +279,27 @@ class BodyPartsSessionTest extends PoseDocumentTestBase {
         assertTrue(pieces > org.posegen.parts.PartPieces.MANY, "pieces " + pieces);
         assertTrue(notice.contains("scattered.posegen") && notice.contains(auto.groups().name(head) + " (" + pieces + " pieces)"), notice);
     }
+
+    @Test
+    void aPartMapWithLeftAndRightSwappedOpensWithANoticeNamingTheParts() throws Exception {
+        partsOn();
+        PartMap auto = model.parts().mapNow();
+        assertTrue(org.posegen.parts.PartSides.swapped(auto.labels(), auto.width(), auto.groups()).isEmpty(), "the automatic map");
+        int l = auto.groups().partOf(model.rig().indexOf("upper_arm_l")), r = auto.groups().partOf(model.rig().indexOf("upper_arm_r"));
+        short[] swapped = auto.labels().clone();
+        for (int i = 0; i < swapped.length; i++) {
+            swapped[i] = swapped[i] == l ? (short) r : swapped[i] == r ? (short) l : swapped[i];
+        }
+        Path file = dir.resolve("swapped.posegen");
+        model.loader().saveProject(file);
+        ObjectNode root = (ObjectNode) Json.read(file);
+        ((ObjectNode) root.get("parts")).set("map", org.posegen.io.PartMapIO.toJson(auto.width(), auto.height(), auto.groups().names(), swapped));
+        Files.write(file, Json.bytes(root));
+        model.takeNotice();
+        model.loader().openProject(file);
+        assertArrayEquals(swapped, model.parts().mapNow().labels(), "the map is kept as the user made it");
+        String notice = model.takeNotice();
+        assertTrue(notice != null && notice.contains("swapped") && notice.contains("swapped.posegen")
+                && notice.contains(auto.groups().name(l)) && notice.contains(auto.groups().name(r)), notice);
+    }
 }

@@ -72,35 +72,10 @@ final class PartChecks {
      */
     static void leftAndRightAreNeverSwapped(PartMap map) {
         PartGroups g = map.groups();
-        SkeletonData rig = g.rig();
-        int checked = 0;
-        for (int p = 1; p < g.partCount(); p++) {
-            String name = rig.bone(g.firstBone(p)).name();
-            if (!name.endsWith("_l") && !name.endsWith("_r")) {
-                continue;
-            }
-            int twin = rig.indexOf(name.substring(0, name.length() - 1) + (name.endsWith("_l") ? "r" : "l"));
-            if (twin < 0) {
-                continue;
-            }
-            double sx = 0, sy = 0;
-            long n = 0;
-            for (int y = 0; y < map.height(); y++) {
-                for (int x = 0; x < map.width(); x++) {
-                    if (map.partAt(x, y) == p) {
-                        sx += x + 0.5;
-                        sy += y + 0.5;
-                        n++;
-                    }
-                }
-            }
-            double cx = sx / n, cy = sy / n;
-            double own = distanceToBones(rig, g.bones(p), cx, cy), other = distanceToBones(rig, g.bones(g.partOf(twin)), cx, cy);
-            assertTrue(own < other, g.name(p) + " centre " + Math.round(cx) + "," + Math.round(cy) + " is " + own
-                    + " px from its bones, " + other + " from its twin's");
-            checked++;
-        }
-        assertTrue(checked >= 2 || !hasSides(rig), "parts of a side checked: " + checked);
+        java.util.List<String> swapped = PartSides.swapped(map.labels(), map.width(), g);
+        assertTrue(swapped.isEmpty(), "parts nearer their twin's bones than their own: " + swapped);
+        int checked = PartSides.sided(g).size();
+        assertTrue(checked >= 2 || !hasSides(g.rig()), "parts of a side checked: " + checked);
     }
 
     /**
@@ -327,17 +302,6 @@ final class PartChecks {
     }
 
     /** The shortest distance from (x, y) to the segments of the given bones. */
-    private static double distanceToBones(SkeletonData rig, int[] bones, double x, double y) {
-        double best = Double.MAX_VALUE;
-        for (int b : bones) {
-            BoneData d = rig.bone(b);
-            double vx = d.endX() - d.startX(), vy = d.endY() - d.startY(), len2 = vx * vx + vy * vy;
-            double t = len2 == 0 ? 0 : Math.max(0, Math.min(1, ((x - d.startX()) * vx + (y - d.startY()) * vy) / len2));
-            best = Math.min(best, Math.hypot(x - d.startX() - t * vx, y - d.startY() - t * vy));
-        }
-        return best;
-    }
-
     private static Map<Integer, Integer> byGrid(CanvasMesh m) {
         Map<Integer, Integer> out = new HashMap<>();
         for (int v = 0; v < m.vertexCount(); v++) {
