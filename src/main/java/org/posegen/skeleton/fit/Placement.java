@@ -37,6 +37,8 @@ final class Placement {
     /** The mask before any cut (a wrist where a hand on the hip rejoins the body is centred on it, not on the cut). */
     private final WorkMask drawn;
     private final boolean[] loopArm = new boolean[2];
+    /** By side: the hand of a loop arm was found drawn over the body ({@link HandOnBody}); its wrist is not moved onto a centre line. */
+    private final boolean[] handOnBody = new boolean[2];
     /** The drawing's lines (an arm over the body shows only there). */
     private final Ink ink;
 
@@ -194,7 +196,9 @@ final class Placement {
             int r = rootJoint[i];
             double maxHalf = 2 * rLimb[i] + 2;
             centre(m, r + 1, r, r + 2, maxHalf);
-            centre(i < 2 && loopArm[i] ? drawn : m, r + 2, r + 1, i < 2 ? r + 3 : r + 2, i < 2 ? maxHalf : 1.6 * rLimb[i] + 1);
+            if (i >= 2 || !handOnBody[i]) {
+                centre(i < 2 && loopArm[i] ? drawn : m, r + 2, r + 1, i < 2 ? r + 3 : r + 2, i < 2 ? maxHalf : 1.6 * rLimb[i] + 1);
+            }
         }
         for (int side = 0; side < 2; side++) { // what a cut made up is unsure
             if (plan.alongBody[side]) {
@@ -370,15 +374,20 @@ final class Placement {
         }
     }
 
-    /** An arm making a loop with the body: the elbow at the bend, the wrist and tip where the arm rejoins the body ({@link LoopArm}). */
+    /**
+     * An arm making a loop with the body: the elbow at the bend, the wrist and tip where the arm
+     * rejoins the body or, when the drawing shows it there, in the hand over the body ({@link LoopArm}).
+     */
     private void placeLoopArm(Trace t, double s0, double r, int j) {
         double sE = Math.max(s0, t.length() - r);
         placeMiddle(t, s0, sE, 0.52, j + 1);
-        double[][] w = LoopArm.wristAndTip(m, plan.loopEnds, new double[]{joints[2 * (j + 1)], joints[2 * (j + 1) + 1]}, t.pointAt(sE), r, height);
-        set(j + 2, w[0]);
-        set(j + 3, w[1]);
-        confidence[j + 2] = 0.55;
-        confidence[j + 3] = 0.35;
+        LoopArm.Hand w = LoopArm.wristAndTip(m, drawn, ink, plan.loopEnds, t, new double[]{joints[2 * (j + 1)], joints[2 * (j + 1) + 1]},
+                sE, r, height);
+        set(j + 2, w.wrist());
+        set(j + 3, w.tip());
+        handOnBody[(j - 4) / 4] = w.drawn();
+        confidence[j + 2] = w.wristConfidence();
+        confidence[j + 3] = w.tipConfidence();
     }
 
     private void placeLeg(Trace t, double s0, int j) {

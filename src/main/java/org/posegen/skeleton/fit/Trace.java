@@ -258,12 +258,21 @@ final class Trace {
         return new double[]{px, py, arc};
     }
 
+    /** The arc length of the path point nearest {@code p}. */
+    double arcNearest(double[] p) {
+        int best = 0;
+        for (int i = 1; i < s.length; i++) {
+            best = Math.hypot(x[i] - p[0], y[i] - p[1]) < Math.hypot(x[best] - p[0], y[best] - p[1]) ? i : best;
+        }
+        return s[best];
+    }
+
     /**
      * A line fitted to the points with arc length between {@code lo} and {@code hi} (their
      * weighted centre and principal direction; each point fades in over a cell of arc at either
      * end, and counts as surely as it lies on a centre line), or null when the points weigh less than three.
      */
-    private double[] line(double lo, double hi) {
+    double[] line(double lo, double hi) {
         double cx = 0, cy = 0, sum = 0;
         int i0 = indexAt(lo - 1), i1 = Math.min(s.length - 1, indexAt(hi + 1) + 1);
         double[] w = new double[i1 - i0 + 1];

@@ -104,7 +104,7 @@ class BipedFitTest {
     }
 
     /** The picture's alpha with one flat colour: the outline without its lines and colours. */
-    private static BufferedImage flat(BufferedImage p) {
+    static BufferedImage flat(BufferedImage p) {
         BufferedImage flat = blank(p.getWidth(), p.getHeight());
         for (int y = 0; y < flat.getHeight(); y++) {
             for (int x = 0; x < flat.getWidth(); x++) {
@@ -344,7 +344,7 @@ class BipedFitTest {
      * both sides, within 1.5 px or a sixth of the limb's width; except the joints the fit made up
      * where the outline shows no limb (an arm over the body, legs drawn as one: confidence 0.35 or
      * less), which lie inside the body, and the wrists of hands on hips, which lie where the arm
-     * rejoins the body (there the chord runs into the body on one side).
+     * rejoins the body or in the hand drawn over it (there the chord runs into the body on one side).
      */
     @Test
     void everyJointLiesInsideTheSilhouetteAndOnTheLimbsCentreLine() {

@@ -44,6 +44,22 @@ public final class SyntheticFigure {
      */
     Color skirt;
     double skirtHem = 0.14, skirtFlare = 0.02;
+    /**
+     * The arms (with their own outlines) and the hands drawn last, over the torso and the legs, so a
+     * hand on the hip or the thigh lies over the shirt or the trousers: hands of shape
+     * {@link #handShape}, turned {@code handTurn} degrees further than the forearm, on forearms in the
+     * shirt's colour when {@code sleeves}. The wrist is where the forearm meets the hand, the tip the
+     * hand's point farthest from it; {@link #hands} holds each hand's drawn region (outline included).
+     */
+    boolean armsOver, sleeves;
+    HandShape handShape = HandShape.CAPSULE;
+    double handTurn;
+    /** The picture's left and right hand as drawn (with the outline), set by {@link #draw()} when {@link #armsOver}. */
+    final java.awt.geom.Area[] hands = new java.awt.geom.Area[2];
+
+    /** How a hand is drawn: the set's usual capsule, a disc, a mitten with a thumb, a palm with four fingers. */
+    enum HandShape { CAPSULE, ROUND, MITTEN, FINGERS }
+
     /** The torso drawn on down as a long coat to {@code coatHem} below the hip joints (0: a shirt ending at the hips), {@code coatFlare} wider each side there. */
     double coatHem, coatFlare;
     // look
@@ -85,6 +101,7 @@ public final class SyntheticFigure {
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
         g.setRenderingHint(RenderingHints.KEY_STROKE_CONTROL, RenderingHints.VALUE_STROKE_PURE);
         double[][] over = new double[4][]; // the left arm's shoulder, elbow, wrist and hand, drawn last
+        double[][][] lateArms = new double[2][][]; // with armsOver, each arm's shoulder, elbow, wrist and the hand's direction
         for (int pass = 0; pass < 2; pass++) {
             double grow = pass == 0 ? ow : 0;
             for (int side = -1; side <= 1; side += 2) {
@@ -126,6 +143,11 @@ public final class SyntheticFigure {
                     set(aj + 2, wrist);
                     set(aj + 3, handC[0] + side * Math.cos(b2) * (hrr + ow), handC[1] + Math.sin(b2) * (hrr + ow));
                 }
+                if (armsOver) {
+                    lateArms[(side + 1) / 2] = new double[][]{sh, elbow, wrist, {side * Math.cos(b2 + Math.toRadians(handTurn)),
+                            Math.sin(b2 + Math.toRadians(handTurn))}};
+                    continue;
+                }
                 if (across) {
                     over = new double[][]{sh, elbow, wrist, handC};
                     continue;
@@ -164,8 +186,79 @@ public final class SyntheticFigure {
         for (int pass = 0; pass < 2 && leftArmOver; pass++) {
             arm(g, pass, pass == 0 ? ow : 0, ra, handRadius * u, over[0], over[1], over[2], over[3]);
         }
+        for (int i = 0; i < 2 && armsOver; i++) {
+            double[][] a = lateArms[i];
+            for (int pass = 0; pass < 2; pass++) {
+                double grow = pass == 0 ? ow : 0;
+                stroke(g, pass == 0 ? outlineColour : shirt, 2 * (ra + grow), a[0], a[1]);
+                stroke(g, pass == 0 ? outlineColour : sleeves ? shirt : skin, 2 * (ra * 0.85 + grow), a[1], a[2]);
+            }
+            hands[i] = hand(g, a[2], a[3], u, ow);
+            double[] tip = farthest(hands[i], a[2]);
+            set(7 + 4 * i, tip[0], tip[1]);
+        }
         g.dispose();
         return img;
+    }
+
+    /**
+     * Draws a hand of {@link #handShape} from {@code wrist} along unit {@code d}, {@code hand} long and
+     * {@code 2 handRadius} wide (fractions of {@code u}), outline then fill per piece (so the fingers
+     * show the lines between them); returns its region with the outline.
+     */
+    private java.awt.geom.Area hand(Graphics2D g, double[] wrist, double[] d, double u, double ow) {
+        double len = hand * u, r = handRadius * u, nx = -d[1], ny = d[0];
+        java.util.List<double[]> pieces = new java.util.ArrayList<>(); // x0, y0, x1, y1, half width
+        switch (handShape) {
+            case ROUND -> pieces.add(new double[]{wrist[0] + r * d[0], wrist[1] + r * d[1], wrist[0] + r * d[0], wrist[1] + r * d[1], r});
+            case MITTEN -> {
+                pieces.add(new double[]{wrist[0] + r * d[0], wrist[1] + r * d[1], wrist[0] + (len - r) * d[0], wrist[1] + (len - r) * d[1], r});
+                double up = ny <= 0 ? 1 : -1; // the thumb on the hand's upper side
+                double[] t0 = {wrist[0] + 0.35 * len * d[0], wrist[1] + 0.35 * len * d[1]};
+                double tx = 0.6 * d[0] + up * 0.8 * nx, ty = 0.6 * d[1] + up * 0.8 * ny;
+                pieces.add(new double[]{t0[0], t0[1], t0[0] + 0.45 * len * tx, t0[1] + 0.45 * len * ty, 0.4 * r});
+            }
+            case FINGERS -> {
+                double palm = 0.5 * len;
+                pieces.add(new double[]{wrist[0] + r * d[0], wrist[1] + r * d[1], wrist[0] + Math.max(r, palm - 0.5 * r) * d[0],
+                        wrist[1] + Math.max(r, palm - 0.5 * r) * d[1], r});
+                double[] lengths = {0.38, 0.5, 0.46, 0.36};
+                for (int k = 0; k < 4; k++) {
+                    double o = (-0.75 + 0.5 * k) * r, fl = lengths[k] * len, fr = 0.24 * r;
+                    double[] f0 = {wrist[0] + (palm - fr) * d[0] + o * nx, wrist[1] + (palm - fr) * d[1] + o * ny};
+                    pieces.add(new double[]{f0[0], f0[1], f0[0] + fl * d[0], f0[1] + fl * d[1], fr});
+                }
+            }
+            default -> pieces.add(new double[]{wrist[0], wrist[1], wrist[0] + (len - r) * d[0], wrist[1] + (len - r) * d[1], r});
+        }
+        java.awt.geom.Area region = new java.awt.geom.Area();
+        for (double[] p : pieces) {
+            double[] a = {p[0], p[1]}, b = {p[2], p[3]};
+            if (ow > 0) {
+                stroke(g, outlineColour, 2 * (p[4] + ow), a, b);
+            }
+            stroke(g, skin, 2 * p[4], a, b);
+            BasicStroke s = new BasicStroke((float) (2 * (p[4] + ow)), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND);
+            region.add(new java.awt.geom.Area(s.createStrokedShape(new Line2D.Double(a[0], a[1], b[0] + 1e-3 * d[0], b[1] + 1e-3 * d[1]))));
+        }
+        return region;
+    }
+
+    /** The point of {@code region} farthest from {@code from}, to a quarter of a pixel. */
+    private static double[] farthest(java.awt.geom.Area region, double[] from) {
+        java.awt.geom.Rectangle2D box = region.getBounds2D();
+        double[] best = from;
+        double far = -1;
+        for (double y = box.getMinY(); y <= box.getMaxY(); y += 0.25) {
+            for (double x = box.getMinX(); x <= box.getMaxX(); x += 0.25) {
+                double d = Math.hypot(x - from[0], y - from[1]);
+                if (d > far && region.contains(x, y)) {
+                    far = d;
+                    best = new double[]{x, y};
+                }
+            }
+        }
+        return best;
     }
 
     private void arm(Graphics2D g, int pass, double grow, double ra, double hrr, double[] sh, double[] elbow, double[] wrist, double[] handC) {
