@@ -60,6 +60,13 @@ final class PartFigures {
             out.add(new Figure("hanging arms " + v, () -> PartMapTest.figure(HangingArmFigure.draw(variant))));
         }
         out.add(new Figure("seamless sleeve", () -> JointCutTest.character(SeamlessSleeveFigure.draw(30))));
+        for (LegFigure.Kind kind : LegFigure.Kind.values()) {
+            out.add(LegFigure.figure(kind));
+        }
+        for (double seam : new double[]{1, 0.5}) {
+            out.add(new Figure("flat shoulders 20 px low, seam " + seam,
+                    () -> FlatShoulderTest.character(FlatShoulderFigure.draw(seam, 20))));
+        }
         for (RealDrawings.Case k : RealDrawings.CASES) {
             String name = k.file().replace(".png", "");
             out.add(new Figure(name + ", rig by hand", () -> RealDrawings.character(k)));
