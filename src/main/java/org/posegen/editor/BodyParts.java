@@ -407,13 +407,14 @@ public final class BodyParts implements AutoCloseable {
     /**
      * Cuts between the two parts along a stroke (picture pixels, x y per point), as one edit.
      *
-     * @return whether any pixel changed part
+     * @return whether any pixel changed part (when none did, the session's notice says why)
      * @throws IllegalStateException while the map is being made ({@link #map()} is null)
      */
     public boolean cut(float[] stroke, double radius) {
         PartMap m = requireMap();
         short[] labels = m.labels().clone();
         if (PartCut.cut(labels, m.width(), m.height(), m.partCount(), stroke, radius) == 0) {
+            session.notice("Cut parts: nothing to cut there, the line must cross where two parts meet");
             return false;
         }
         PartRelabel r = PartRelabel.between(m.labels(), labels);

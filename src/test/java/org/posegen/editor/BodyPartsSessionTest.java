@@ -104,6 +104,20 @@ class BodyPartsSessionTest extends PoseDocumentTestBase {
     }
 
     @Test
+    void aCutThatCrossesNoTwoPartsChangesNothingAndSaysWhy() {
+        partsOn();
+        PartMap before = model.parts().map();
+        String undo = model.undoName();
+        model.takeNotice();
+        float[] farAway = {2, 2, 20, 2}; // the picture's transparent corner
+        assertFalse(model.parts().cut(farAway, 12));
+        assertSame(before, model.parts().map(), "the map is unchanged");
+        assertEquals(undo, model.undoName(), "no edit");
+        String notice = model.takeNotice();
+        assertTrue(notice != null && notice.contains("two parts meet"), notice);
+    }
+
+    @Test
     void aCutIsOneEdit() {
         partsOn();
         int head = head();

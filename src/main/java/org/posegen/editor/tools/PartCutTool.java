@@ -58,7 +58,7 @@ public final class PartCutTool extends PartTool {
         }
         add(c, p);
         BodyParts parts = c.model().parts();
-        if (points >= 2) {
+        if (points >= 2 && parts.map() != null) { // while the map is being made the stroke does nothing, as the hint says
             parts.cut(Arrays.copyOf(stroke, 2 * points), radiusPx / c.camera().scale());
         }
         points = 0;
