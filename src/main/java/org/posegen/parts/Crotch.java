@@ -31,15 +31,17 @@ final class Crotch {
      * Marks in {@code out} (picture pixel indices) the pixels part p continues under between the
      * legs: pixels of a sibling drawn in front of it, fully opaque, above the crotch line and on
      * p's side of the sibling's bone. Returns that sibling (the first, should there be several), -1
-     * for none.
+     * for none. {@code box}: per part the box {x0, y0, x1, y1} (inclusive) of its own pixels, null for
+     * an empty part; only those boxes are scanned, not the whole picture per pair of parts.
      */
-    static int mark(short[] label, int w, int h, short p, PartGroups groups, int maxAlpha, int[] argb, BitSet out) {
+    static int mark(short[] label, int w, int h, short p, PartGroups groups, int maxAlpha, int[] argb, int[][] box,
+                    BitSet out) {
         int parent = groups.parentPart(p), found = -1;
-        if (parent < 0) {
+        if (parent < 0 || box[p] == null) {
             return -1;
         }
         for (int q = 0; q < groups.partCount(); q++) {
-            if (q == p || groups.parentPart(q) != parent || groups.drawRank(q) < groups.drawRank(p)) {
+            if (q == p || groups.parentPart(q) != parent || groups.drawRank(q) < groups.drawRank(p) || box[q] == null) {
                 continue;
             }
             BoneData a = groups.rig().bone(groups.firstBone(p)), b = groups.rig().bone(groups.firstBone(q));
@@ -47,7 +49,7 @@ final class Crotch {
             double la = Math.hypot(ax, ay), lb = Math.hypot(bx, by);
             if (la == 0 || lb == 0 || (ax * bx + ay * by) / (la * lb) < Math.cos(Math.toRadians(MAX_TURN))
                     || Math.hypot(b.startX() - a.startX(), b.startY() - a.startY()) >= Math.min(la, lb)
-                    || contact(label, w, h, p, (short) q) < MIN_CONTACT) {
+                    || contact(label, w, h, p, (short) q, box[p]) < MIN_CONTACT) {
                 continue;
             }
             // depth along the limbs' mean direction, from the middle of the two joints
@@ -71,8 +73,8 @@ final class Crotch {
             }
             // p's side of q's bone: the side q's joint sees p's joint on
             double side = Math.signum(bx * (a.startY() - b.startY()) - by * (a.startX() - b.startX()));
-            for (int y = 0; y < h; y++) {
-                for (int x = 0; x < w; x++) {
+            for (int y = box[q][1]; y <= box[q][3]; y++) {
+                for (int x = box[q][0]; x <= box[q][2]; x++) {
                     int i = y * w + x;
                     if (label[i] != q || !PartLayers.coverable(i, p, label, groups, maxAlpha, argb)) {
                         continue;
@@ -90,11 +92,14 @@ final class Crotch {
         return found;
     }
 
-    /** Number of 4-neighbour pixel pairs with one pixel in part p and the other in part q. */
-    private static int contact(short[] label, int w, int h, short p, short q) {
+    /**
+     * Number of 4-neighbour pixel pairs with one pixel in part p and the other in part q; every such
+     * pair starts within a pixel of p's box {@code boxP}.
+     */
+    private static int contact(short[] label, int w, int h, short p, short q, int[] boxP) {
         int n = 0;
-        for (int y = 0; y < h; y++) {
-            for (int x = 0; x < w; x++) {
+        for (int y = Math.max(0, boxP[1] - 1); y <= Math.min(h - 1, boxP[3]); y++) {
+            for (int x = Math.max(0, boxP[0] - 1); x <= Math.min(w - 1, boxP[2]); x++) {
                 int l = label[y * w + x];
                 if (l != p && l != q) {
                     continue;

@@ -93,7 +93,7 @@ public final class PartLayers {
             nearer(label, w, h, (short) p, box[p], groups, maxAlpha, argb, toClear, reachMax, hp);
             ring(label, w, h, (short) p, box[p], groups, maxAlpha, argb, hp);
             BitSet between = new BitSet();
-            sibling[p] = Crotch.mark(label, w, h, (short) p, groups, maxAlpha, argb, between);
+            sibling[p] = Crotch.mark(label, w, h, (short) p, groups, maxAlpha, argb, box, between);
             hp.or(between);
             int x0 = box[p][0], y0 = box[p][1], x1 = box[p][2], y1 = box[p][3];
             for (int i = hp.nextSetBit(0); i >= 0; i = hp.nextSetBit(i + 1)) {
