@@ -3,12 +3,13 @@ package org.posegen.parts;
 import java.util.ArrayList;
 import java.util.List;
 
+import org.posegen.math.Geometry;
 import org.posegen.skeleton.BoneData;
-import org.posegen.skeleton.SkeletonData;
+import org.posegen.skeleton.Mirror;
 
 /**
  * Whether a part map keeps left and right apart: a part of a side (its first bone named
- * {@code ..._l} or {@code ..._r}, with a bone of the other side's name) belongs where its pixels'
+ * {@code ..._l} or {@code ..._r}, or {@code _L}/{@code _R}, with a bone of the other side's name) belongs where its pixels'
  * centre lies nearer its own bones than its twin's. The automatic map always does (issue "Body
  * parts" asserts it on every figure); a map edited by hand or by another program may have the sides
  * swapped, and posed, the left sleeve then follows the right arm. Picture pixels; stateless.
@@ -17,18 +18,17 @@ public final class PartSides {
     private PartSides() {
     }
 
-    /** The parts of a side and their twins' parts, as pairs {part, twin part}, for {@code groups}' rig. */
+    /**
+     * The parts of a side and their twins' parts, as pairs {part, twin part}, for {@code groups}' rig:
+     * the sides as mirroring a pose pairs them ({@link Mirror#counterparts}).
+     */
     public static List<int[]> sided(PartGroups groups) {
-        SkeletonData rig = groups.rig();
+        int[] twin = Mirror.counterparts(groups.rig());
         List<int[]> r = new ArrayList<>();
         for (int p = 1; p < groups.partCount(); p++) {
-            String name = rig.bone(groups.firstBone(p)).name();
-            if (!name.endsWith("_l") && !name.endsWith("_r")) {
-                continue;
-            }
-            int twin = rig.indexOf(name.substring(0, name.length() - 1) + (name.endsWith("_l") ? "r" : "l"));
-            if (twin >= 0 && groups.partOf(twin) != p) {
-                r.add(new int[]{p, groups.partOf(twin)});
+            int first = groups.firstBone(p), other = groups.partOf(twin[first]);
+            if (twin[first] != first && other != p) {
+                r.add(new int[]{p, other});
             }
         }
         return r;
@@ -69,9 +69,7 @@ public final class PartSides {
         double best = Double.MAX_VALUE;
         for (int b : groups.bones(p)) {
             BoneData d = groups.rig().bone(b);
-            double vx = d.endX() - d.startX(), vy = d.endY() - d.startY(), len2 = vx * vx + vy * vy;
-            double t = len2 == 0 ? 0 : Math.max(0, Math.min(1, ((x - d.startX()) * vx + (y - d.startY()) * vy) / len2));
-            best = Math.min(best, Math.hypot(x - d.startX() - t * vx, y - d.startY() - t * vy));
+            best = Math.min(best, Geometry.pointSegmentDistance(x, y, d.startX(), d.startY(), d.endX(), d.endY()));
         }
         return best;
     }
