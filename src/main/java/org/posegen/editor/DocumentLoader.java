@@ -211,7 +211,7 @@ public final class DocumentLoader {
                 w = WeightsIO.fromJson(file, p.weights(), p.rig(), m);
             } catch (InputException e) { // a picture changed since, or a damaged block: the project opens without them
                 notice = "The painted weights of " + file.getFileName() + " do not fit " + pic.getFileName()
-                        + (picture == null ? " (" + reason(file, e) + ")" : "") + "; the weights are computed afresh";
+                        + (picture == null ? " (" + e.problem() + ")" : "") + "; the weights are computed afresh";
             }
         }
         Timeline clip = p.clip() != null ? p.clip() : Timeline.empty(null);
@@ -235,18 +235,12 @@ public final class DocumentLoader {
                 }
             } catch (InputException e) { // as the weights: the rig, pose and clip are still the user's
                 notice = (notice == null ? "" : notice + ". ") + "The part map of " + file.getFileName() + " does not fit "
-                        + pic.getFileName() + (picture == null ? " (" + reason(file, e) + ")" : "")
+                        + pic.getFileName() + (picture == null ? " (" + e.problem() + ")" : "")
                         + "; the parts are found afresh, and saving replaces it";
             }
         }
         return new Opened(new DocumentState(img, pic, m, p.rig(), p.settings(), pose), w, clip, p.parts(), labels,
                 FitCheck.of(p.unsure()), notice);
-    }
-
-    /** The problem {@code e} names in {@code file}, without the file's name it starts with. */
-    private static String reason(Path file, InputException e) {
-        String m = e.getMessage(), prefix = file + ": ";
-        return m.startsWith(prefix) ? m.substring(prefix.length()) : m;
     }
 
     /**

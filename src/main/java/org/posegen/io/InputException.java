@@ -8,6 +8,7 @@ import java.nio.file.Path;
  */
 public final class InputException extends RuntimeException {
     private final Path file;
+    private final String problem;
 
     /** Longest problem text kept (a message quoting a hostile file's content stays one readable line). */
     static final int MAX_PROBLEM = 400;
@@ -15,11 +16,13 @@ public final class InputException extends RuntimeException {
     public InputException(Path file, String problem) {
         super(printable(String.valueOf(file), 4096) + ": " + printable(problem, MAX_PROBLEM));
         this.file = file;
+        this.problem = printable(problem, MAX_PROBLEM);
     }
 
     public InputException(Path file, String problem, Throwable cause) {
         super(printable(String.valueOf(file), 4096) + ": " + printable(problem, MAX_PROBLEM), cause);
         this.file = file;
+        this.problem = printable(problem, MAX_PROBLEM);
     }
 
     /**
@@ -47,6 +50,11 @@ public final class InputException extends RuntimeException {
             b.append("...");
         }
         return b.toString();
+    }
+
+    /** What is wrong with the file, as the message says it after the file's name. */
+    public String problem() {
+        return problem;
     }
 
     /** The file at fault. */
