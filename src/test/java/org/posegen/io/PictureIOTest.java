@@ -117,16 +117,21 @@ class PictureIOTest {
         assertTrue(e.getMessage().contains("corrupt"), e.getMessage());
     }
 
-    @Test
-    void aPictureWithinTheSideLimitButOverThePixelLimitSaysHowManyMegapixelsItHas() throws IOException {
+    /** A 1x1 PNG whose header (with a right checksum) claims {@code w x h} pixels; no pixel data behind it. */
+    private static byte[] pngClaiming(int w, int h) throws IOException {
         ByteArrayOutputStream bo = new ByteArrayOutputStream();
         ImageIO.write(new BufferedImage(1, 1, BufferedImage.TYPE_INT_ARGB), "png", bo);
         byte[] png = bo.toByteArray();
-        java.nio.ByteBuffer.wrap(png, 16, 8).putInt(PictureIO.MAX_SIDE).putInt(PictureIO.MAX_SIDE);
+        java.nio.ByteBuffer.wrap(png, 16, 8).putInt(w).putInt(h);
         java.util.zip.CRC32 crc = new java.util.zip.CRC32();
         crc.update(png, 12, 17); // "IHDR" and its 13 bytes
         java.nio.ByteBuffer.wrap(png, 29, 4).putInt((int) crc.getValue());
-        Path f = Files.write(dir.resolve("wide.png"), png);
+        return png;
+    }
+
+    @Test
+    void aPictureWithinTheSideLimitButOverThePixelLimitSaysHowManyMegapixelsItHas() throws IOException {
+        Path f = Files.write(dir.resolve("wide.png"), pngClaiming(PictureIO.MAX_SIDE, PictureIO.MAX_SIDE));
         InputException e = assertThrows(InputException.class, () -> PictureIO.read(f));
         long mp = (long) PictureIO.MAX_SIDE * PictureIO.MAX_SIDE >> 20;
         assertTrue(e.getMessage().contains(PictureIO.MAX_SIDE + "x" + PictureIO.MAX_SIDE + " pixels, " + mp + " megapixels (at most"),
@@ -149,14 +154,7 @@ class PictureIOTest {
 
     @Test
     void aLongThinStripIsRefusedForItsSideNotItsFewPixels() throws IOException {
-        ByteArrayOutputStream bo = new ByteArrayOutputStream();
-        ImageIO.write(new BufferedImage(1, 1, BufferedImage.TYPE_INT_ARGB), "png", bo);
-        byte[] png = bo.toByteArray();
-        java.nio.ByteBuffer.wrap(png, 16, 8).putInt(2).putInt(40000);
-        java.util.zip.CRC32 crc = new java.util.zip.CRC32();
-        crc.update(png, 12, 17);
-        java.nio.ByteBuffer.wrap(png, 29, 4).putInt((int) crc.getValue());
-        Path f = Files.write(dir.resolve("strip.png"), png);
+        Path f = Files.write(dir.resolve("strip.png"), pngClaiming(2, 40000));
         InputException e = assertThrows(InputException.class, () -> PictureIO.read(f));
         assertTrue(e.getMessage().contains("2x40000 pixels, 40000 on its longer side (at most " + PictureIO.MAX_SIDE + " per side"),
                 e.getMessage());
