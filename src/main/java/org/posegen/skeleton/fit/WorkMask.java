@@ -24,6 +24,11 @@ final class WorkMask {
     static final long ANALYSIS_PIXELS = 1_000_000;
     /** A second component at least this fraction of the largest's area is another character. */
     static final double SECOND_CHARACTER = 0.25;
+    /**
+     * Below this share of the character's cells lying inside it (all eight neighbours in too), the
+     * silhouette is all edge: noise, or lines thinner than about three cells, not a character's body.
+     */
+    static final double MIN_SOLID = 0.05;
 
     final int w, h;
     final boolean[] in;
@@ -124,6 +129,12 @@ final class WorkMask {
                     + "(the largest two cover %d and %d pixels): put one character in a picture to fit it",
                     similar, (long) c.area[main] * k * k, (long) c.area[order[1]] * k * k), false);
         }
+        double solid = solidShare(c, main, aw, ah);
+        if (solid < MIN_SOLID) {
+            throw new FitException(String.format(Locale.ROOT, "no recognisable biped: the figure is all edge, only %.1f %% "
+                    + "of its %d pixels lie inside it away from the background (noise, or lines thinner than about %d "
+                    + "pixels), so there is no body to fit", 100 * solid, (long) c.area[main] * k * k, 3 * k));
+        }
         if (order.length > 1) {
             notes.add((order.length - 1) + " small separate opaque part(s) ignored (largest "
                     + (long) c.area[order[1]] * k * k + " pixels against the character's " + (long) c.area[main] * k * k + ")");
@@ -166,6 +177,24 @@ final class WorkMask {
             }
         }
         return new WorkMask(w, h, in, coverage, k / f, ox * k, oy * k, notes);
+    }
+
+    /** The share of component {@code id}'s cells whose eight neighbours all belong to it. */
+    private static double solidShare(Components c, int id, int aw, int ah) {
+        long inside = 0;
+        int[] b = c.box;
+        for (int y = Math.max(1, b[4 * id + 1]); y <= Math.min(ah - 2, b[4 * id + 3]); y++) {
+            for (int x = Math.max(1, b[4 * id]); x <= Math.min(aw - 2, b[4 * id + 2]); x++) {
+                boolean all = true;
+                for (int dy = -1; dy <= 1 && all; dy++) {
+                    for (int dx = -1; dx <= 1 && all; dx++) {
+                        all = c.label[(y + dy) * aw + x + dx] == id;
+                    }
+                }
+                inside += all ? 1 : 0;
+            }
+        }
+        return (double) inside / c.area[id];
     }
 
     /**

@@ -241,6 +241,38 @@ class BipedFitTest {
         assertTrue(e.getMessage().contains("2 separate figures"), e.getMessage());
     }
 
+    /**
+     * A field of random pixels, half of them opaque, is one 8-connected figure of the picture's size;
+     * it is refused as all edge (the user may still place bones on it by hand), not fitted as a biped. A character drawn in a field of specks at a
+     * 25th of the noise's density (specks touching it) is still fitted.
+     */
+    @Test
+    void aNoiseFieldIsRefusedAsAllEdge() {
+        java.util.Random random = new java.util.Random(12);
+        BufferedImage noise = blank(600, 600);
+        for (int y = 0; y < 600; y++) {
+            for (int x = 0; x < 600; x++) {
+                if (random.nextBoolean()) {
+                    noise.setRGB(x, y, 0xff000000 | random.nextInt(0x1000000));
+                }
+            }
+        }
+        FitException e = assertThrows(FitException.class, () -> BipedFit.fit(noise));
+        assertTrue(e.getMessage().startsWith("no recognisable biped: the figure is all edge"), e.getMessage());
+
+        BufferedImage specked = FitCases.synthetic().get(0).draw();
+        for (int y = 0; y < specked.getHeight(); y++) {
+            for (int x = 0; x < specked.getWidth(); x++) {
+                if ((specked.getRGB(x, y) >>> 24) == 0 && random.nextInt(50) == 0) {
+                    specked.setRGB(x, y, 0xff202020);
+                }
+            }
+        }
+        FitResult fit = BipedFit.fit(specked);
+        assertEquals(BipedFit.fit(FitCases.synthetic().get(0).draw()).rig().bones().size(), fit.rig().bones().size(),
+                "the specked character is fitted");
+    }
+
     @Test
     void aSmallSpeckBesideTheCharacterIsIgnoredAndReported() {
         BufferedImage p = FitCases.synthetic().get(0).draw();
