@@ -14,9 +14,8 @@ import org.posegen.skeleton.BoneData;
  * <p>Two parts are such siblings when they hang off the same part, touch along at least
  * {@link #MIN_CONTACT} pixels, their first bones point within {@link #MAX_TURN} degrees of each
  * other and their joints lie closer together than either bone is long (two arms or an arm and a
- * leg are not). The crotch line lies across the limbs' mean direction at the first background pixel
- * between their first bones (for a skirt its hem, for trousers the top of the gap between the legs),
- * or at the bones' ends where no background lies between them. Picture pixels; stateless.
+ * leg are not). The crotch line is {@link JoinedLegs}': where the legs are drawn apart (for a skirt
+ * its hem, for trousers the top of the gap or of the line between the legs). Picture pixels; stateless.
  */
 final class Crotch {
     /** Touching 4-neighbour pixel pairs two siblings need (fewer: they only brush). */
@@ -28,49 +27,40 @@ final class Crotch {
     }
 
     /**
-     * Marks in {@code out} (picture pixel indices) the pixels part p continues under between the
-     * legs: pixels of a sibling drawn in front of it, fully opaque, above the crotch line and on
-     * p's side of the sibling's bone. Returns that sibling (the first, should there be several), -1
-     * for none. {@code box}: per part the box {x0, y0, x1, y1} (inclusive) of its own pixels, null for
-     * an empty part; only those boxes are scanned, not the whole picture per pair of parts.
+     * True when parts p and q are such siblings (see the class comment); {@code box}: per part the
+     * box {x0, y0, x1, y1} (inclusive) of its own pixels, null for an empty part.
      */
-    static int mark(short[] label, int w, int h, short p, PartGroups groups, int maxAlpha, int[] argb, int[][] box,
-                    BitSet out) {
-        int parent = groups.parentPart(p), found = -1;
-        if (parent < 0 || box[p] == null) {
-            return -1;
+    static boolean siblings(short[] label, int w, int h, int p, int q, PartGroups groups, int[][] box) {
+        int parent = groups.parentPart(p);
+        if (p == q || parent < 0 || groups.parentPart(q) != parent || box[p] == null || box[q] == null) {
+            return false;
         }
+        BoneData a = groups.rig().bone(groups.firstBone(p)), b = groups.rig().bone(groups.firstBone(q));
+        double ax = a.endX() - a.startX(), ay = a.endY() - a.startY(), bx = b.endX() - b.startX(), by = b.endY() - b.startY();
+        double la = Math.hypot(ax, ay), lb = Math.hypot(bx, by);
+        return la > 0 && lb > 0 && (ax * bx + ay * by) / (la * lb) >= Math.cos(Math.toRadians(MAX_TURN))
+                && Math.hypot(b.startX() - a.startX(), b.startY() - a.startY()) < Math.min(la, lb)
+                && contact(label, w, h, (short) p, (short) q, box[p]) >= MIN_CONTACT;
+    }
+
+    /**
+     * Marks in {@code out} (picture pixel indices) the pixels part p continues under between the
+     * legs: pixels of a sibling drawn in front of it, fully opaque, above the crotch line of the two
+     * ({@link JoinedLegs}) and on p's side of the sibling's bone. Returns that sibling (the first,
+     * should there be several), -1 for none. {@code box}: per part the box {x0, y0, x1, y1}
+     * (inclusive) of its own pixels, null for an empty part; only those boxes are scanned, not the
+     * whole picture per pair of parts.
+     */
+    static int mark(short[] label, int w, short p, PartGroups groups, int maxAlpha, int[] argb, int[][] box,
+                    JoinedLegs legs, BitSet out) {
+        int found = -1;
         for (int q = 0; q < groups.partCount(); q++) {
-            if (q == p || groups.parentPart(q) != parent || groups.drawRank(q) < groups.drawRank(p) || box[q] == null) {
+            JoinedLegs.Pair pair = legs.pair(p, q);
+            if (pair == null || groups.drawRank(q) < groups.drawRank(p)) {
                 continue;
             }
             BoneData a = groups.rig().bone(groups.firstBone(p)), b = groups.rig().bone(groups.firstBone(q));
-            double ax = a.endX() - a.startX(), ay = a.endY() - a.startY(), bx = b.endX() - b.startX(), by = b.endY() - b.startY();
-            double la = Math.hypot(ax, ay), lb = Math.hypot(bx, by);
-            if (la == 0 || lb == 0 || (ax * bx + ay * by) / (la * lb) < Math.cos(Math.toRadians(MAX_TURN))
-                    || Math.hypot(b.startX() - a.startX(), b.startY() - a.startY()) >= Math.min(la, lb)
-                    || contact(label, w, h, p, (short) q, box[p]) < MIN_CONTACT) {
-                continue;
-            }
-            // depth along the limbs' mean direction, from the middle of the two joints
-            double ux = ax / la + bx / lb, uy = ay / la + by / lb, ul = Math.hypot(ux, uy);
-            ux /= ul;
-            uy /= ul;
-            double mx = (a.startX() + b.startX()) / 2, my = (a.startY() + b.startY()) / 2;
-            double[][] quad = {{a.startX(), a.startY()}, {a.endX(), a.endY()}, {b.endX(), b.endY()}, {b.startX(), b.startY()}};
-            double crotch = Math.min((a.endX() - mx) * ux + (a.endY() - my) * uy, (b.endX() - mx) * ux + (b.endY() - my) * uy);
-            int x0 = (int) Math.max(0, Math.floor(Math.min(Math.min(a.startX(), a.endX()), Math.min(b.startX(), b.endX()))));
-            int x1 = (int) Math.min(w - 1, Math.ceil(Math.max(Math.max(a.startX(), a.endX()), Math.max(b.startX(), b.endX()))));
-            int y0 = (int) Math.max(0, Math.floor(Math.min(Math.min(a.startY(), a.endY()), Math.min(b.startY(), b.endY()))));
-            int y1 = (int) Math.min(h - 1, Math.ceil(Math.max(Math.max(a.startY(), a.endY()), Math.max(b.startY(), b.endY()))));
-            for (int y = y0; y <= y1; y++) {
-                for (int x = x0; x <= x1; x++) {
-                    double cx = x + 0.5, cy = y + 0.5;
-                    if (label[y * w + x] < 0 && inside(quad, cx, cy)) {
-                        crotch = Math.min(crotch, (cx - mx) * ux + (cy - my) * uy);
-                    }
-                }
-            }
+            double bx = b.endX() - b.startX(), by = b.endY() - b.startY();
             // p's side of q's bone: the side q's joint sees p's joint on
             double side = Math.signum(bx * (a.startY() - b.startY()) - by * (a.startX() - b.startX()));
             for (int y = box[q][1]; y <= box[q][3]; y++) {
@@ -79,10 +69,8 @@ final class Crotch {
                     if (label[i] != q || !PartLayers.coverable(i, p, label, groups, maxAlpha, argb)) {
                         continue;
                     }
-
                     double cx = x + 0.5, cy = y + 0.5;
-                    if ((cx - mx) * ux + (cy - my) * uy < crotch
-                            && Math.signum(bx * (cy - b.startY()) - by * (cx - b.startX())) == side) {
+                    if (pair.depth(cx, cy) < pair.crotch && Math.signum(bx * (cy - b.startY()) - by * (cx - b.startX())) == side) {
                         out.set(i);
                         found = found < 0 ? q : found;
                     }

@@ -18,6 +18,11 @@ final class DarkLines {
 
     /** Per pixel of the {@code w x h} box, true where a pixel the part holds ({@code seen}) is on a drawn line. */
     static boolean[] of(int[] rgb, boolean[] seen, int w, int h, int r) {
+        return of(rgb, seen, w, h, r, DEPTH);
+    }
+
+    /** The same with another depth: how much darker than its closing a line pixel is, in grey levels of 255. */
+    static boolean[] of(int[] rgb, boolean[] seen, int w, int h, int r, int depth) {
         int n = w * h;
         int[] grey = new int[n], a = new int[n];
         for (int i = 0; i < n; i++) {
@@ -32,7 +37,7 @@ final class DarkLines {
         extremes(a, w, h, r, false);
         boolean[] line = new boolean[n];
         for (int i = 0; i < n; i++) {
-            line[i] = grey[i] >= 0 && a[i] - grey[i] >= DEPTH;
+            line[i] = grey[i] >= 0 && a[i] - grey[i] >= depth;
         }
         return line;
     }

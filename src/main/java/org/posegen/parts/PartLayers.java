@@ -35,8 +35,10 @@ public final class PartLayers {
     private final BitSet[] hidden;
     private final int[] crotchSibling;
     private final BitSet[] crotch;
+    private final JoinedLegs legs;
 
-    private PartLayers(int width, int height, int[][] boxes, int[][] textures, BitSet[] hidden, int[] crotchSibling, BitSet[] crotch) {
+    private PartLayers(int width, int height, int[][] boxes, int[][] textures, BitSet[] hidden, int[] crotchSibling, BitSet[] crotch,
+                       JoinedLegs legs) {
         this.width = width;
         this.height = height;
         this.boxes = boxes;
@@ -44,6 +46,7 @@ public final class PartLayers {
         this.hidden = hidden;
         this.crotchSibling = crotchSibling;
         this.crotch = crotch;
+        this.legs = legs;
     }
 
     /** The layers of a part map over its picture ({@code argb}: straight ARGB, row by row). */
@@ -71,6 +74,7 @@ public final class PartLayers {
         int[] sibling = new int[n];
         java.util.Arrays.fill(sibling, -1);
         int[][] box = boxes(label, w, h, n);
+        JoinedLegs legs = JoinedLegs.of(map, argb, box);
         boolean[] clear = new boolean[w * h];
         for (int i = 0; i < clear.length; i++) {
             clear[i] = label[i] < 0;
@@ -91,10 +95,15 @@ public final class PartLayers {
             BitSet hp = new BitSet(); // picture pixel indices, while the part's box is not known
             hull(label, w, (short) p, box[p], groups, maxAlpha, argb, hp);
             nearer(label, w, h, (short) p, box[p], groups, maxAlpha, argb, toClear, reachMax, hp);
-            ring(label, w, h, (short) p, box[p], groups, maxAlpha, argb, hp);
             BitSet between = new BitSet();
-            sibling[p] = Crotch.mark(label, w, h, (short) p, groups, maxAlpha, argb, box, between);
+            sibling[p] = Crotch.mark(label, w, (short) p, groups, maxAlpha, argb, box, legs, between);
             hp.or(between);
+            for (int i = hp.nextSetBit(0); i >= 0; i = hp.nextSetBit(i + 1)) { // legs drawn apart: no tongue under the other
+                if (legs.apart(groups, p, label[i], i % w + 0.5, i / w + 0.5)) {
+                    hp.clear(i);
+                }
+            }
+            ring(label, w, h, (short) p, box[p], groups, maxAlpha, argb, hp);
             int x0 = box[p][0], y0 = box[p][1], x1 = box[p][2], y1 = box[p][3];
             for (int i = hp.nextSetBit(0); i >= 0; i = hp.nextSetBit(i + 1)) {
                 int x = i % w, y = i / w;
@@ -157,7 +166,7 @@ public final class PartLayers {
             }
             HiddenOutline.draw(t, hid[p], x0, y0, bw, bh, label, argb, w, groups, (short) p, maxAlpha);
         }
-        return new PartLayers(w, h, texBox, tex, hid, sibling, crotch);
+        return new PartLayers(w, h, texBox, tex, hid, sibling, crotch, legs);
     }
 
     /** Per part the box {x0, y0, x1, y1} (inclusive) of its own pixels, null for an empty part. */
@@ -420,6 +429,11 @@ public final class PartLayers {
      */
     public BitSet hidden(int p) {
         return hidden[p];
+    }
+
+    /** The legs drawn as one piece down to their crotch line (a skirt), whose weights {@link PartedCharacter} blends in. */
+    JoinedLegs legs() {
+        return legs;
     }
 
     /** The sibling part p continues under between the legs ({@link Crotch}), -1 for none. */

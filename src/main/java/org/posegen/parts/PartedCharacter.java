@@ -22,7 +22,8 @@ import org.posegen.skinning.Weights;
  * torso away from the shoulder, while a shoulder or an elbow still blends, both sides of the joint
  * taking the same weights within the band so the joint does not open; above a leg's joint the leg's
  * weights pass to the hip ({@link LegHinge}), and the back leg's cloth between the legs takes the
- * front leg's bones too ({@link #crotchShare}). Parts are drawn from back
+ * front leg's bones too ({@link #crotchShare}); a garment drawn round both legs (a skirt) takes
+ * the same weights in every part it is cut into, smooth by position ({@link JoinedLegs}). Parts are drawn from back
  * to front by {@link PartGroups#drawOrder()}, each part's triangles in its bones' draw order.
  *
  * <p>Poses are set on the character's skeleton; {@link #deform()} moves every part. Not thread-safe.
@@ -160,7 +161,7 @@ public final class PartedCharacter {
         double[] share = new double[groups.partCount()];
         int sibling = layers.crotchSibling(p);
         int[] fromOwn = sibling < 0 ? null : distanceFromOwn(p);
-        double[] row = new double[nb];
+        double[] row = new double[nb], scratch = new double[nb];
         for (int v = 0; v < n; v++) {
             double x = rest[2 * v], y = rest[2 * v + 1];
             shares(p, x, y, share);
@@ -181,15 +182,17 @@ public final class PartedCharacter {
                     sum += wb;
                 }
             }
+            java.util.Arrays.fill(row, 0);
             if (sum > 1e-12) {
                 for (int b = 0; b < nb; b++) {
-                    out[o + b] = (float) (out[o + b] / sum);
+                    row[b] = out[o + b] / sum;
                 }
             } else {
-                for (int b = 0; b < nb; b++) {
-                    out[o + b] = 0;
-                }
-                out[o + nearestSharedBone(x, y, seg, groups, share)] = 1;
+                row[nearestSharedBone(x, y, seg, groups, share)] = 1;
+            }
+            layers.legs().blend(groups, p, x, y, row, scratch);
+            for (int b = 0; b < nb; b++) {
+                out[o + b] = (float) row[b];
             }
         }
         return new Weights(n, nb, out);

@@ -43,6 +43,16 @@ final class LegMove {
     }
 
     static Result measure(OffscreenRenderer r, RiggedCharacter c, PartedCharacter pc, Move m) {
+        return measure(r, c, pc, m, Double.NaN);
+    }
+
+    /**
+     * The same with the crotch line at row {@code drawnCrotchY} where the drawing shows where the legs
+     * part above the top of the background between them (NaN: that top): legs drawn touching below
+     * the crotch with a line between them part from the line's top, and what opens between them
+     * below it is not body.
+     */
+    static Result measure(OffscreenRenderer r, RiggedCharacter c, PartedCharacter pc, Move m, double drawnCrotchY) {
         SkeletonData rig = c.rig();
         BoneData l = rig.bone(rig.indexOf("upper_leg_l")), rb = rig.bone(rig.indexOf("upper_leg_r"));
         BufferedImage pic = c.picture();
@@ -51,7 +61,7 @@ final class LegMove {
         for (int i = 0; i < sil.length; i++) {
             sil[i] = (pic.getRGB(i % w, i / w) >>> 24) >= 128;
         }
-        double crotchY = crotchY(sil, w, h, l, rb);
+        double crotchY = Double.isNaN(drawnCrotchY) ? crotchY(sil, w, h, l, rb) : Math.min(drawnCrotchY, crotchY(sil, w, h, l, rb));
         double thigh = (Math.hypot(l.endX() - l.startX(), l.endY() - l.startY()) + Math.hypot(rb.endX() - rb.startX(), rb.endY() - rb.startY())) / 2;
         double top = Math.min(l.startY(), rb.startY()) - thigh / 4;
         boolean[] expected = new boolean[w * h];

@@ -17,16 +17,30 @@ public final class LegMoveTable {
     private LegMoveTable() {
     }
 
-    static List<PartFigures.Figure> figures() {
-        List<PartFigures.Figure> out = new ArrayList<>();
+    /**
+     * A figure and the row where its legs are drawn apart, when that lies above the top of the
+     * background between them (NaN: it does not), in the figure's picture pixels.
+     */
+    record LegCase(PartFigures.Figure figure, double drawnCrotchY) {
+    }
+
+    /**
+     * The police officer's trouser legs touch down to the knees, with a line drawn between them from
+     * row 424 of {@code police.png} (placed by hand on a 4x crop) down: her legs part from there.
+     */
+    static final double POLICE_CROTCH_Y = 424;
+
+    static List<LegCase> figures() {
+        List<LegCase> out = new ArrayList<>();
         for (LegFigure.Kind k : LegFigure.Kind.values()) {
-            out.add(LegFigure.figure(k));
+            out.add(new LegCase(LegFigure.figure(k), Double.NaN));
         }
-        out.add(new PartFigures.Figure("default character", PartMapTest::defaultCharacter));
+        out.add(new LegCase(new PartFigures.Figure("default character", PartMapTest::defaultCharacter), Double.NaN));
         for (RealDrawings.Case k : RealDrawings.CASES) {
             for (RealDrawings.Rig how : RealDrawings.Rig.values()) {
-                out.add(new PartFigures.Figure(k.file().replace(".png", "") + ", " + how.name().toLowerCase(Locale.ROOT) + " rig",
-                        () -> RealDrawings.character(k, how)));
+                out.add(new LegCase(new PartFigures.Figure(k.file().replace(".png", "") + ", " + how.name().toLowerCase(Locale.ROOT) + " rig",
+                        () -> RealDrawings.character(k, how)),
+                        k.file().equals("police.png") ? POLICE_CROTCH_Y + RealDrawings.MARGIN : Double.NaN));
             }
         }
         return out;
@@ -37,15 +51,16 @@ public final class LegMoveTable {
         Files.createDirectories(dir);
         boolean none = args.length > 1 && args[1].equals("none");
         try (OffscreenRenderer r = new OffscreenRenderer()) {
-            for (PartFigures.Figure f : figures()) {
+            for (LegCase lc : figures()) {
+                PartFigures.Figure f = lc.figure();
                 RiggedCharacter c = f.character();
                 PartedCharacter pc = PartedCharacter.of(c);
                 StringBuilder row = new StringBuilder("| " + f.name() + " |");
                 for (LegMove.Move m : LegMove.MOVES) {
-                    LegMove.Result auto = LegMove.measure(r, c, pc, m);
+                    LegMove.Result auto = LegMove.measure(r, c, pc, m, lc.drawnCrotchY());
                     row.append(String.format(Locale.ROOT, " %.1f%% (%d/%d)", 100 * auto.gapShare(), auto.gap(), auto.expected()));
                     if (none) {
-                        LegMove.Result one = LegMove.measure(r, c, null, m);
+                        LegMove.Result one = LegMove.measure(r, c, null, m, lc.drawnCrotchY());
                         row.append(String.format(Locale.ROOT, " none %.1f%%", 100 * one.gapShare()));
                     }
                     row.append(" |");

@@ -23,14 +23,15 @@ class LegMoveTest {
     @Test
     void spreadingOrStridingLegsLeaveNoWedgeBetweenThem() {
         StringBuilder bad = new StringBuilder();
-        for (PartFigures.Figure f : LegMoveTable.figures()) {
+        for (LegMoveTable.LegCase lc : LegMoveTable.figures()) {
+            PartFigures.Figure f = lc.figure();
             RiggedCharacter c = f.character();
             PartedCharacter pc = PartedCharacter.of(c);
             for (LegMove.Move m : LegMove.MOVES) {
                 if (!(m.left() < 0 && m.right() > 0)) {
                     continue; // both thighs outward (spread, stride); a thigh turned inward or up uncovers the hip's outline, which this does not fix
                 }
-                LegMove.Result res = LegMove.measure(GL.get(), c, pc, m);
+                LegMove.Result res = LegMove.measure(GL.get(), c, pc, m, lc.drawnCrotchY());
                 if (res.gapShare() > MAX_GAP) {
                     bad.append(String.format(java.util.Locale.ROOT, "%s %s: %.1f %% (%d px); ", f.name(), m.name(), 100 * res.gapShare(), res.gap()));
                 }
