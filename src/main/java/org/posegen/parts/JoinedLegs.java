@@ -64,7 +64,7 @@ final class JoinedLegs {
         final int[] chainA, chainB; // each leg's bones (its parts and theirs below), by start depth
         final double[] startA, startB, bandA, bandB;
 
-        private Pair(PartMap map, int[] argb, int a, int b) {
+        private Pair(PartMap map, int[] argb, int[][] box, int a, int b) {
             PartGroups g = map.groups();
             SkeletonData rig = g.rig();
             this.a = a;
@@ -90,7 +90,7 @@ final class JoinedLegs {
             startB = starts(rig, chainB);
             bandA = bands(map, chainA);
             bandB = bands(map, chainB);
-            joined = seam(map) >= Math.max(Crotch.MIN_CONTACT, MIN_SEAM * (la + lb) / 2);
+            joined = seam(map, box[a]) >= Math.max(Crotch.MIN_CONTACT, MIN_SEAM * (la + lb) / 2);
             crotch = joined ? crotchLine(map, argb, (la + lb) / 2)
                     : Math.min(Math.min(lineA[2], lineB[2]), gapTop(map)); // limbs meeting elsewhere: the cloth down to the first gap
             hipDepth = Math.max(radius, Math.min(crotch - joints, (la + lb) / 2) / 2);
@@ -185,11 +185,11 @@ final class JoinedLegs {
          * Pixel pairs along which the two legs touch below the joints (by more than half a blend
          * radius) and between their bones: legs drawn side by side, not two arms whose parts meet at the neck.
          */
-        private int seam(PartMap map) {
+        private int seam(PartMap map, int[] boxA) {
             short[] label = map.labels();
             int w = map.width(), h = map.height(), n = 0;
-            for (int y = 0; y < h; y++) {
-                for (int x = 0; x + 1 < w; x++) {
+            for (int y = Math.max(0, boxA[1] - 1); y <= boxA[3]; y++) { // every pair starts within a pixel of a's box
+                for (int x = Math.max(0, boxA[0] - 1); x <= boxA[2] && x + 1 < w; x++) {
                     int l = label[y * w + x];
                     if (l != a && l != b) {
                         continue;
@@ -338,7 +338,7 @@ final class JoinedLegs {
         for (int p = 0; p < n; p++) {
             for (int q = p + 1; q < n && pairOf[p] < 0; q++) {
                 if (pairOf[q] < 0 && Crotch.siblings(map.labels(), map.width(), map.height(), p, q, g, box)) {
-                    Pair pair = new Pair(map, argb, p, q);
+                    Pair pair = new Pair(map, argb, box, p, q);
                     for (int r = 0; r < n; r++) {
                         if (pairOf[r] < 0 && pair.side(g, r) >= 0) {
                             pairOf[r] = found.size();
