@@ -10,7 +10,8 @@ import java.util.Locale;
 /**
  * The character's silhouette on a small working grid: the picture's alpha is averaged into blocks
  * (to at most about a megapixel), the largest opaque component is found there, and its box is
- * resampled by exact area coverage so that its longer side spans {@link #SIDE} cells, whatever the
+ * resampled by exact area coverage (pieces a pictogram draws apart by a thin gap joined first:
+ * {@link HangingPieces}) so that its longer side spans {@link #SIDE} cells, whatever the
  * picture's size. A cell is inside when at least half of it is opaque (alpha averaged).
  * The fit therefore costs the same on any picture size and gives the same joints, scaled, on a
  * picture drawn at twice the size.
@@ -105,10 +106,20 @@ final class WorkMask {
             throw new FitException(any ? "no part of the picture is at least half opaque: there is no character to fit"
                     : "the picture has no opaque pixels: there is no character to fit", false);
         }
+        List<String> notes = new ArrayList<>();
+        float[] drawn = cov; // the picture's own coverage, without a drawn-in neck or joined pieces
+        float[] joined = cov.clone();
+        int pieces = HangingPieces.join(joined, aw, ah);
+        if (pieces > 0) {
+            cov = joined;
+            for (int i = 0; i < on.length; i++) {
+                on[i] = cov[i] >= 0.5f;
+            }
+            c = Components.of(on, aw, ah);
+            notes.add(pieces + " piece(s) drawn apart by a thin gap (a pictogram's leg or skirt) joined to what they hang from");
+        }
         int[] order = c.bySize();
         int main = order[0];
-        List<String> notes = new ArrayList<>();
-        float[] drawn = cov; // the picture's own coverage, without a drawn-in neck
         if (order.length > 1 && floatingHead(c, main, order[1])) {
             cov = cov.clone();
             joinHead(c, main, order[1], cov, aw);
