@@ -16,7 +16,8 @@ import java.util.Arrays;
  * bone that lie at least half as deep inside their flat region as the bone's deepest: a sleeve
  * drawn in one colour with the coat it lies on stays the forearm's) and the outside part holds less
  * than {@link #ENCLOSED} of the piece's rim (a fitted hand bone that starts on the belt beside the
- * drawn wrist does not keep the belt). Works on the part map's padded cell grid; allocates per
+ * drawn wrist does not keep the belt), or the part is a seamless limb ({@link LimbReach#seamless}:
+ * a forearm of the shirt's colour over the shirt, which its reach already holds to its width). Works on the part map's padded cell grid; allocates per
  * call, on the calling thread.
  */
 final class ForeignPieces {
@@ -35,8 +36,9 @@ final class ForeignPieces {
      *
      * @param seg   the bones as segments, {x0, y0, x1, y1} per bone (as seeded: {@link LimbTips#trimmed})
      * @param ink   the widest drawn line, in cells
+     * @param reach the parts' reach: a seamless limb ({@link LimbReach#seamless}) keeps a piece its bone runs through
      */
-    static boolean[] giveBack(PartGrid g, short[] label, PartGroups groups, double[] seg, int ink) {
+    static boolean[] giveBack(PartGrid g, short[] label, PartGroups groups, double[] seg, int ink, LimbReach reach) {
         int n = label.length, s = g.stride;
         boolean[] site = new boolean[n];
         for (int i = 0; i < n; i++) {
@@ -105,8 +107,8 @@ final class ForeignPieces {
             for (int q = 0; q < votes.length; q++) {
                 foreign += inLimb(groups, p, q) ? 0 : votes[q];
             }
-            if (best >= 0 && foreign > own
-                    && (foreign >= ENCLOSED * rim || !holdsABone(groups, p, boneCells, piece, id))) {
+            boolean bone = holdsABone(groups, p, boneCells, piece, id);
+            if (best >= 0 && foreign > own && (!bone || (foreign >= ENCLOSED * rim && !reach.seamless(p)))) {
                 for (int k = 0; k < tail; k++) {
                     label[queue[k]] = (short) best;
                     given[queue[k]] = true;

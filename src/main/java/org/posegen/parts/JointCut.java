@@ -23,7 +23,11 @@ import org.posegen.skeleton.SkeletonData;
  * way across, straight over the arm at the armpit. Within the blend band the core seeds nothing, so
  * the cut may cross it: the band's shared weights keep the joint closed. A limb drawn behind the body
  * (a leg) meets it under the body's own outline, which the grown map already follows, and the head
- * (no part hangs off it) keeps its neck. Lengths in picture pixels; works on the calling thread.
+ * (no part hangs off it) keeps its neck. A seamless limb ({@link LimbReach#seamless}: no line along
+ * its body side, so no line for the cut to follow and a disk that reaches far over the chest) has
+ * its bones seeded from the joint on, not only past the band, and every cell it may not reach is a
+ * body seed: the cut runs across the arm at the joint and down the arm's side as wide as the
+ * silhouette shows it, not to the neck's base. Lengths in picture pixels; works on the calling thread.
  */
 final class JointCut {
     /** The cut stays within this many of the part's half widths (plus the band) from its joint. */
@@ -107,7 +111,7 @@ final class JointCut {
                         seed = label[c] == p ? 1 : -1; // on the rim: keeps its part
                     }
                 }
-                if (bodySeed[c] && !inBand) {
+                if ((bodySeed[c] && !inBand) || (reach.seamless(p) && !reach.allows(p, c))) {
                     seed = -1;
                 }
                 if (seed != 0) {
@@ -117,7 +121,7 @@ final class JointCut {
                 }
             }
         }
-        sourceSeen |= seedBones(g, cut, groups, p, x0, y0, lw, lh, inside, j, band, half, reach, bodySeed);
+        sourceSeen |= seedBones(g, cut, groups, p, x0, y0, lw, lh, inside, j, reach.seamless(p) ? 0 : band, half, reach, bodySeed);
         if (!sourceSeen || !sinkSeen) {
             return;
         }

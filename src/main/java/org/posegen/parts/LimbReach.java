@@ -20,8 +20,20 @@ import org.posegen.skeleton.SkeletonData;
  * its bones (a head, whose face lines stop every ray) reaches as far as the silhouette's half width
  * there instead (the largest over its bones of the shorter of two rays that stop only at the
  * silhouette); it still may not reach back past its joint by more than its drawn half width.
- * All lengths are picture pixels; the reach is a bit mask per grid cell. Immutable; built on the
- * calling thread.
+ *
+ * <p>A limb drawn in front of the body (an arm, and the parts hanging off it) may show no line on its
+ * body side: a sleeve of the shirt's colour in a flat drawing, whose rays on that side run on across
+ * the chest. A section whose one ray is more than {@link #UNBOUNDED} times the other and crossed no
+ * line on its way to the silhouette measures twice the shorter ray (a limb is about as wide on both
+ * sides of its bone). Such a limb is <em>seamless</em> ({@link #seamless}) when at least half its
+ * sections are, or when its drawn half width exceeds {@code UNBOUNDED} times the silhouette's (a
+ * hand or another part's colour stopped the long rays): its half width is then the smaller of the
+ * median of those sections and the silhouette's half width, and it reaches only
+ * {@link #SEAMLESS_REACH} of it (plus a cell) from its bones. A part hanging off a seamless limb whose
+ * sides show nothing within {@code UNBOUNDED} times that limb's half width (a forearm of the shirt's
+ * colour laid across the shirt) takes the limb's half width and is seamless too. Every other part
+ * keeps the measure above unchanged. All lengths are picture pixels; the reach is a bit mask per
+ * grid cell. Immutable; built on the calling thread.
  */
 final class LimbReach {
     /** A part reaches this many half widths from its bones (plus the margin). */
@@ -30,17 +42,23 @@ final class LimbReach {
     static final double MARGIN_FRACTION = 0.02;
     /** Sections measured along each bone. */
     static final int SAMPLES = 7;
+    /** A ray this many times longer than the other side's ran on into what the limb touches (see the class comment). */
+    static final double UNBOUNDED = 3;
+    /** A limb in front with no line along most of its sides reaches this many half widths (plus a cell) from its bones. */
+    static final double SEAMLESS_REACH = 1.25;
     /** Rays give up after this fraction of the rig's diagonal. */
     static final double RAY_FRACTION = 0.25;
 
     private final int[] bits;
     private final double[] halfWidth;
     private final double[] silhouetteHalfWidth;
+    private final boolean[] seamless;
 
-    private LimbReach(int[] bits, double[] halfWidth, double[] silhouetteHalfWidth) {
+    private LimbReach(int[] bits, double[] halfWidth, double[] silhouetteHalfWidth, boolean[] seamless) {
         this.bits = bits;
         this.halfWidth = halfWidth;
         this.silhouetteHalfWidth = silhouetteHalfWidth;
+        this.seamless = seamless;
     }
 
     /** The reach of every part of {@code groups} over grid {@code g}; {@code band}: each part's blend band radius. */
@@ -56,13 +74,25 @@ final class LimbReach {
         double diagonal = Math.hypot(box[2] - box[0], box[3] - box[1]);
         int n = groups.partCount();
         double[] half = new double[n], sil = new double[n];
+        boolean[] open = new boolean[n];
         int[] bits = new int[g.opaque.length];
         double margin = MARGIN_FRACTION * diagonal;
         for (int p = 1; p < n && p < 32; p++) {
             double[] w = halfWidths(g, groups, p, RAY_FRACTION * diagonal, seg);
             half[p] = w[0];
             sil[p] = w[1];
-            double reach = REACH * Math.max(w[0], w[1]) + margin;
+            open[p] = inFront(groups, p) && w[1] > 0 && (w[2] >= 0.5 || w[0] > UNBOUNDED * w[1]);
+            if (open[p]) {
+                half[p] = Math.min(w[3], w[1]);
+            }
+            int q = groups.parentPart(p);
+            if (q > 0 && open[q] && inFront(groups, p) && Math.min(w[0], w[1]) > UNBOUNDED * half[q]) {
+                half[p] = half[q]; // a forearm of the shirt's colour laid over the shirt: as wide as the sleeve it comes from
+                open[p] = true;
+            }
+        }
+        for (int p = 1; p < n && p < 32; p++) {
+            double reach = open[p] ? SEAMLESS_REACH * half[p] + g.factor : REACH * Math.max(half[p], sil[p]) + margin;
             int first = 4 * groups.firstBone(p);
             double fx = seg[first + 2] - seg[first], fy = seg[first + 3] - seg[first + 1], fl = Math.hypot(fx, fy);
             for (int b : groups.bones(p)) {
@@ -70,12 +100,17 @@ final class LimbReach {
                         seg[first], seg[first + 1], fl > 0 ? fx / fl : 0, fl > 0 ? fy / fl : 0, Math.min(half[p], band[p]));
             }
         }
-        return new LimbReach(bits, half, sil);
+        return new LimbReach(bits, half, sil, open);
     }
 
     /** True when part {@code p} may take grid cell {@code cell} (always for the body part and parts past the 31st). */
     boolean allows(int p, int cell) {
         return p <= 0 || p >= 32 || (bits[cell] & (1 << p)) != 0;
+    }
+
+    /** True when part {@code p} is a limb in front whose sides show no line along most of its bones (the seamless rule of the class comment). */
+    boolean seamless(int p) {
+        return p > 0 && p < seamless.length && seamless[p];
     }
 
     /** Part {@code p}'s measured (drawn) half width in picture pixels (0 for the body part). */
@@ -115,10 +150,16 @@ final class LimbReach {
         }
     }
 
-    /** Part p's drawn half width and the silhouette's half width by the rule in the class comment, in picture pixels. */
+    /**
+     * Part p's drawn half width and the silhouette's half width by the rule in the class comment, in
+     * picture pixels, the share of its sections whose one side runs on unbounded, and its half width
+     * with those sections taken as twice their shorter ray.
+     */
     static double[] halfWidths(PartGrid g, PartGroups groups, int p, double cap, double[] seg) {
         double half = 0, silhouette = 0;
-        double[] widths = new double[SAMPLES];
+        int measured = 0, mirrored = 0;
+        double[] widths = new double[SAMPLES], mirrors = new double[SAMPLES];
+        double seamlessHalf = 0;
         for (int b : groups.bones(p)) {
             double sx = seg[4 * b], sy = seg[4 * b + 1];
             double dx = seg[4 * b + 2] - sx, dy = seg[4 * b + 3] - sy, len = Math.hypot(dx, dy);
@@ -130,15 +171,33 @@ final class LimbReach {
                 if (cx < 0 || cy < 0 || cx >= g.width || cy >= g.height || !g.opaque[g.index(cx, cy)] || onLine(g, g.index(cx, cy))) {
                     continue; // a bone on the outline measures nothing there
                 }
-                widths[k++] = ray(g, x, y, nx, ny, cap, false) + ray(g, x, y, -nx, -ny, cap, false);
-                silhouette = Math.max(silhouette, Math.min(ray(g, x, y, nx, ny, cap, true), ray(g, x, y, -nx, -ny, cap, true)));
+                double one = ray(g, x, y, nx, ny, cap, false), other = ray(g, x, y, -nx, -ny, cap, false);
+                double oneSil = ray(g, x, y, nx, ny, cap, true), otherSil = ray(g, x, y, -nx, -ny, cap, true);
+                double near = Math.min(one, other), far = Math.max(one, other), farSil = one > other ? oneSil : otherSil;
+                boolean open = far > UNBOUNDED * near && far >= farSil - 2 * g.factor; // ran on to the silhouette, crossing no line
+                mirrors[k] = open ? 2 * near : one + other;
+                widths[k++] = one + other;
+                measured++;
+                mirrored += open ? 1 : 0;
+                silhouette = Math.max(silhouette, Math.min(oneSil, otherSil));
             }
             if (k > 0) {
                 java.util.Arrays.sort(widths, 0, k);
+                java.util.Arrays.sort(mirrors, 0, k);
                 half = Math.max(half, widths[k / 2] / 2);
+                seamlessHalf = Math.max(seamlessHalf, mirrors[k / 2] / 2);
             }
         }
-        return new double[]{half, silhouette};
+        return new double[]{half, silhouette, measured == 0 ? 0 : (double) mirrored / measured, seamlessHalf};
+    }
+
+    /** True when part p is a limb drawn in front of the body part, or hangs off one (an arm and its forearm). */
+    private static boolean inFront(PartGroups groups, int p) {
+        int q = p;
+        while (q > 0 && groups.parentPart(q) > 0) {
+            q = groups.parentPart(q);
+        }
+        return q > 0 && groups.parentPart(q) == 0 && groups.drawRank(q) > groups.drawRank(0);
     }
 
     /**

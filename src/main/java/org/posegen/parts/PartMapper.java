@@ -68,7 +68,7 @@ public final class PartMapper {
         short[] cellLabel = grow(g, edge, groups, (float) edgeCost, reach, core, seeds, seg);
         double[] box = groups.rig().bounds();
         int inkCells = (int) Math.ceil(Math.hypot(box[2] - box[0], box[3] - box[1]) / INK_FRACTION / g.factor);
-        boolean[] givenBack = ForeignPieces.giveBack(g, cellLabel, groups, seg, inkCells);
+        boolean[] givenBack = ForeignPieces.giveBack(g, cellLabel, groups, seg, inkCells, reach);
         JointCut.apply(g, cellLabel, groups, radius, reach, core.cells());
         giveOutlinesToTheFront(g, edge, cellLabel, groups, inkCells, radius, givenBack);
         fillUnreached(g, cellLabel);

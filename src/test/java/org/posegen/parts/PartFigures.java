@@ -67,6 +67,10 @@ final class PartFigures {
             out.add(new Figure("flat shoulders 20 px low, seam " + seam,
                     () -> FlatShoulderTest.character(FlatShoulderFigure.draw(seam, 20))));
         }
+        for (boolean across : new boolean[]{false, true}) {
+            out.add(new Figure("flat sleeves" + (across ? ", arm across" : ""),
+                    () -> FlatSleeveTest.character(FlatSleeveFigure.draw(28, 6, 6, across))));
+        }
         for (RealDrawings.Case k : RealDrawings.CASES) {
             String name = k.file().replace(".png", "");
             out.add(new Figure(name + ", rig by hand", () -> RealDrawings.character(k)));
