@@ -45,21 +45,29 @@ final class BodyShape {
         return pa == null || pb == null ? m.w / 2.0 : (pa[0] + pb[0]) / 2;
     }
 
-    /** A narrowing of the spine path below its widest point near the top, narrower still than the body below. */
+    /**
+     * A narrowing of the spine path in its upper 45 % of the height: a point at most 0.75 of the widest
+     * point above it (the head) and 0.6 of the widest below it (the body). The head is not looked for
+     * in a fixed top quarter: on a figure of realistic proportions (a head an eighth of the height)
+     * that reaches into the chest, and the neck above it was missed.
+     */
     static boolean showsNeck(Trace t, double height) {
-        int iHead = 0;
-        for (int i = 0; i < t.size() && t.s[i] <= 0.25 * height; i++) {
-            iHead = t.r[i] > t.r[iHead] ? i : iHead;
+        int n = 0;
+        while (n < t.size() && t.s[n] <= 0.45 * height) {
+            n++;
         }
-        int iNeck = iHead;
-        for (int i = iHead; i < t.size() && t.s[i] <= 0.45 * height; i++) {
-            iNeck = t.r[i] < t.r[iNeck] ? i : iNeck;
+        double[] after = new double[t.size() + 1]; // the widest point from i on
+        for (int i = t.size() - 1; i >= 0; i--) {
+            after[i] = Math.max(after[i + 1], t.r[i]);
         }
-        double body = 0;
-        for (int i = iNeck; i < t.size(); i++) {
-            body = Math.max(body, t.r[i]);
+        double head = 0;
+        for (int i = 0; i < n; i++) {
+            head = Math.max(head, t.r[i]);
+            if (t.r[i] <= 0.75 * head && t.r[i] <= 0.6 * after[i]) {
+                return true;
+            }
         }
-        return t.r[iNeck] <= 0.75 * t.r[iHead] && t.r[iNeck] <= 0.6 * body;
+        return false;
     }
 
     /** True when the trace ends within four cells of a cut that opened a loop (an arm whose hand is on the hip). */
