@@ -40,11 +40,7 @@ final class ForeignPieces {
      */
     static boolean[] giveBack(PartGrid g, short[] label, PartGroups groups, double[] seg, int ink, LimbReach reach) {
         int n = label.length, s = g.stride;
-        boolean[] site = new boolean[n];
-        for (int i = 0; i < n; i++) {
-            site[i] = !flat(g, i);
-        }
-        int[] depth = Chamfer.distance(s, n / s, site);
+        int[] depth = depth(g);
         boolean[] core = new boolean[n];
         for (int i = 0; i < n; i++) {
             core[i] = depth[i] > ink * Chamfer.UNIT;
@@ -119,7 +115,7 @@ final class ForeignPieces {
     }
 
     /** True when the piece {@code id} holds at least {@link #BONE_SHARE} of the deepest cells along one of part p's bones. */
-    private static boolean holdsABone(PartGroups groups, int p, int[][] boneCells, int[] piece, int id) {
+    static boolean holdsABone(PartGroups groups, int p, int[][] boneCells, int[] piece, int id) {
         for (int b : groups.bones(p)) {
             int in = 0;
             for (int c : boneCells[b]) {
@@ -136,7 +132,7 @@ final class ForeignPieces {
      * The distinct cells bone b's segment passes through that lie at least half as deep inside their
      * flat region as its deepest one (where the bone runs through the drawn limb, not along its outline).
      */
-    private static int[] deepestCells(PartGrid g, int[] depth, double[] seg, int b) {
+    static int[] deepestCells(PartGrid g, int[] depth, double[] seg, int b) {
         double ax = seg[4 * b], ay = seg[4 * b + 1], bx = seg[4 * b + 2], by = seg[4 * b + 3];
         int steps = Math.max(1, (int) Math.ceil(2 * Math.hypot(bx - ax, by - ay) / g.factor));
         java.util.LinkedHashSet<Integer> cells = new java.util.LinkedHashSet<>();
@@ -153,8 +149,18 @@ final class ForeignPieces {
         return cells.stream().mapToInt(Integer::intValue).filter(c -> depth[c] >= floor).toArray();
     }
 
+    /** Per padded cell of {@code g} the chamfer distance ({@link Chamfer#UNIT} per cell) to the nearest cell not {@link #flat}. */
+    static int[] depth(PartGrid g) {
+        int n = g.opaque.length;
+        boolean[] site = new boolean[n];
+        for (int i = 0; i < n; i++) {
+            site[i] = !flat(g, i);
+        }
+        return Chamfer.distance(g.stride, n / g.stride, site);
+    }
+
     /** An opaque cell off every drawn line. */
-    private static boolean flat(PartGrid g, int i) {
+    static boolean flat(PartGrid g, int i) {
         return g.opaque[i] && !LimbReach.onLine(g, i);
     }
 

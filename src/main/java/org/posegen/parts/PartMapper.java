@@ -70,6 +70,11 @@ public final class PartMapper {
         int inkCells = (int) Math.ceil(Math.hypot(box[2] - box[0], box[3] - box[1]) / INK_FRACTION / g.factor);
         boolean[] givenBack = ForeignPieces.giveBack(g, cellLabel, groups, seg, inkCells, reach);
         JointCut.apply(g, cellLabel, groups, radius, reach, core.cells());
+        HiddenLimbs.apply(g, cellLabel, groups, seg, inkCells);
+        boolean[] hung = HangingRegions.apply(g, cellLabel, groups, seg, inkCells);
+        for (int i = 0; i < hung.length; i++) {
+            givenBack[i] |= hung[i];
+        }
         giveOutlinesToTheFront(g, edge, cellLabel, groups, inkCells, radius, givenBack);
         fillUnreached(g, cellLabel);
         short[] labels = new short[width * height];
