@@ -10,10 +10,7 @@ import java.awt.geom.Ellipse2D;
 import java.awt.geom.Path2D;
 import java.awt.geom.RoundRectangle2D;
 import java.awt.image.BufferedImage;
-import java.util.ArrayList;
-import java.util.List;
 
-import org.posegen.skeleton.BoneSpec;
 import org.posegen.skeleton.SkeletonData;
 
 /**
@@ -109,30 +106,9 @@ final class HandsOnHipsFigure {
         return new HandsOnHipsFigure(img, rig(cx, ty0, ty1, joints), arm, trouserMask, joints[1][0], joints[1][1]);
     }
 
-    /** A biped rig: spine from (cx, ty1 + 20) (the hips low in the trousers, as the fit places them) up to (cx, ty0 + 6), per side shoulder, elbow, wrist and hand tip from {@code arm}. */
+    /** A biped rig ({@link RiderFigure#biped}) with the hips low in the trousers (at ty1 + 20, as the fit places them). */
     private static SkeletonData rig(double cx, double ty0, double ty1, double[][] arm) {
-        List<BoneSpec> b = new ArrayList<>();
-        b.add(HangingArmFigure.bone("spine", null, cx, ty1 + 20, cx, ty0 + 6));
-        b.add(HangingArmFigure.bone("neck", "spine", cx, ty0 + 6, cx, 84));
-        b.add(HangingArmFigure.bone("head", "neck", cx, 84, cx, 34));
-        String[] side = {"l", "r"};
-        for (int s = 0; s < 2; s++) {
-            String k = side[s];
-            double[] a = arm[s];
-            b.add(HangingArmFigure.bone("shoulder_" + k, "spine", cx, ty0 + 6, a[0], a[1]));
-            b.add(HangingArmFigure.bone("upper_arm_" + k, "shoulder_" + k, a[0], a[1], a[2], a[3]));
-            b.add(HangingArmFigure.bone("lower_arm_" + k, "upper_arm_" + k, a[2], a[3], a[4], a[5]));
-            b.add(HangingArmFigure.bone("hand_" + k, "lower_arm_" + k, a[4], a[5], a[6], a[7]));
-        }
-        for (int s = 0; s < 2; s++) {
-            String k = side[s];
-            double lx = s == 0 ? cx - 22 : cx + 22;
-            b.add(HangingArmFigure.bone("hip_" + k, "spine", cx, ty1 + 20, lx, ty1 + 40));
-            b.add(HangingArmFigure.bone("upper_leg_" + k, "hip_" + k, lx, ty1 + 40, lx, ty1 + 95));
-            b.add(HangingArmFigure.bone("lower_leg_" + k, "upper_leg_" + k, lx, ty1 + 95, lx, ty1 + 146));
-            b.add(HangingArmFigure.bone("foot_" + k, "lower_leg_" + k, lx, ty1 + 146, lx, ty1 + 152));
-        }
-        return SkeletonData.of("hands-on-hips", HangingArmFigure.ordered(b));
+        return RiderFigure.biped("hands-on-hips", cx, ty1 + 20, ty0, arm, 22, new double[]{ty1 + 40, ty1 + 95, ty1 + 146, ty1 + 152});
     }
 
     private static Shape stroked(double x0, double y0, double x1, double y1, double width) {

@@ -146,12 +146,24 @@ final class RiderFigure {
                 HangingArmFigure.mask(visible, w, h), HangingArmFigure.mask(rider, w, h));
     }
 
-    /** A biped rig: spine from (cx, ty1 - 10) up to (cx, ty0 + 6), per side shoulder, elbow, wrist and hand tip from {@code arm}; arms drawn at {@code armOrder}. */
+    /** {@link #biped} over {@code arm} with the hips at ty1 - 10, its arm bones drawn at {@code armOrder}. */
     private static SkeletonData rig(double cx, double ty0, double ty1, double[][] arm, int armOrder) {
+        SkeletonData rig = biped("riders", cx, ty1 - 10, ty0, arm, 20, new double[]{ty1 + 2, ty1 + 70, ty1 + 132, ty1 + 136});
+        return rig.withBones(rig.bones().stream()
+                .map(b -> b.name().contains("arm") || b.name().contains("hand") ? b.withOrder(armOrder) : b).toList());
+    }
+
+    /**
+     * A biped rig with {@link HangingArmFigure#ordered} draw orders: spine from (cx, hipY) up to (cx, ty0 + 6),
+     * neck to (cx, 84), head to (cx, 34); per side shoulder, elbow, wrist and hand tip from {@code arm[s]}
+     * ({x, y} four times; the picture's left arm first); per side a hip bone from (cx, hipY) to
+     * (cx -+ legX, legY[0]), then knee, ankle and toe at legY[1..3].
+     */
+    static SkeletonData biped(String name, double cx, double hipY, double ty0, double[][] arm, double legX, double[] legY) {
         List<BoneSpec> b = new ArrayList<>();
-        b.add(HangingArmFigure.bone("spine", null, cx, ty1 - 10, cx, ty0 + 6));
-        b.add(HangingArmFigure.bone("neck", "spine", cx, ty0 + 6, cx, 88));
-        b.add(HangingArmFigure.bone("head", "neck", cx, 88, cx, 38));
+        b.add(HangingArmFigure.bone("spine", null, cx, hipY, cx, ty0 + 6));
+        b.add(HangingArmFigure.bone("neck", "spine", cx, ty0 + 6, cx, 84));
+        b.add(HangingArmFigure.bone("head", "neck", cx, 84, cx, 34));
         String[] side = {"l", "r"};
         for (int s = 0; s < 2; s++) {
             String k = side[s];
@@ -163,18 +175,13 @@ final class RiderFigure {
         }
         for (int s = 0; s < 2; s++) {
             String k = side[s];
-            double lx = s == 0 ? cx - 20 : cx + 20;
-            b.add(HangingArmFigure.bone("hip_" + k, "spine", cx, ty1 - 10, lx, ty1 + 2));
-            b.add(HangingArmFigure.bone("upper_leg_" + k, "hip_" + k, lx, ty1 + 2, lx, ty1 + 70));
-            b.add(HangingArmFigure.bone("lower_leg_" + k, "upper_leg_" + k, lx, ty1 + 70, lx, ty1 + 132));
-            b.add(HangingArmFigure.bone("foot_" + k, "lower_leg_" + k, lx, ty1 + 132, lx, ty1 + 136));
+            double lx = s == 0 ? cx - legX : cx + legX;
+            b.add(HangingArmFigure.bone("hip_" + k, "spine", cx, hipY, lx, legY[0]));
+            b.add(HangingArmFigure.bone("upper_leg_" + k, "hip_" + k, lx, legY[0], lx, legY[1]));
+            b.add(HangingArmFigure.bone("lower_leg_" + k, "upper_leg_" + k, lx, legY[1], lx, legY[2]));
+            b.add(HangingArmFigure.bone("foot_" + k, "lower_leg_" + k, lx, legY[2], lx, legY[3]));
         }
-        List<BoneSpec> ordered = new ArrayList<>();
-        for (BoneSpec s : HangingArmFigure.ordered(b)) {
-            boolean armBone = s.name().contains("arm") || s.name().contains("hand");
-            ordered.add(armBone ? new BoneSpec(s.name(), s.parent(), s.startX(), s.startY(), s.endX(), s.endY(), Double.NaN, armOrder) : s);
-        }
-        return SkeletonData.of("riders", ordered);
+        return SkeletonData.of(name, HangingArmFigure.ordered(b));
     }
 
     private static Area withOutline(Area a) {

@@ -16,12 +16,14 @@ import org.posegen.testutil.SharedRenderer;
  * check, each with green sleeves and with sleeves of the shirt's colour). Measured before
  * {@link HangingRegions} and {@link HiddenLimbs} (green / shirt-coloured sleeves):
  * <ul>
- * <li>hair over the shoulders: 19 % of the hair in the head's part, 74 / 61 % in the arms' parts;
- *     after raising the right arm to 330 / 30 degrees, stray 57-75 %;</li>
+ * <li>hair over the shoulders: 19 % of the hair in the head's part, 73 / 62 % in the arms' parts;
+ *     after raising the right arm to 330 / 30 degrees, stray 56-75 % (now 100 % in the head's, stray
+ *     0.4-5.9 %);</li>
  * <li>a bag on the hip hanging from a strap, the hand on it: 9 % of the bag in the body's part (41 % in
- *     the hand's, 50 % in the thigh's); stray 4.5 / 11.5 %, torn 27 %;</li>
- * <li>hands behind the back: the forearms' parts are 100 and 104 px of outline, none more than 2 px
- *     inside them, which flew off as lines above the raised arms.</li>
+ *     the hand's, 50 % in the thigh's); stray 4.4 / 11.5 %, torn 27 % (now 100 %, 0.2-0.4 %, 0.4-0.6 %);</li>
+ * <li>hands behind the back: the forearms' parts were outline, no pixel more than 2 px inside them,
+ *     and flew off as lines above the raised arms; stray (outside the raised upper arm) 16-17 % at
+ *     330 degrees (now no forearm part, 6.1-6.3 %).</li>
  * </ul>
  */
 class RidersTest {
