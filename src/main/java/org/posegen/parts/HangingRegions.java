@@ -3,23 +3,28 @@ package org.posegen.parts;
 import java.util.Arrays;
 
 /**
- * Gives a region drawn over a limb to the limb it hangs from. Long hair falling in front of the
+ * Gives a region drawn over a limb to the part it hangs from. Long hair falling in front of the
  * shoulders is one colour region (connected cells off the drawn lines, {@link ForeignPieces#flat},
- * within {@link PartMapper#EDGE_THRESHOLD} in colour of the cell the region was found from) that the growth from the bones cuts among the head, the
- * body and the arms whose bones run under it; the arms' share of it would ride up with the raised
- * arms. A region that is not made of lines (at least {@link #DEEP_SHARE} of its cells lie deeper than the
- * widest drawn line inside it: not the outlines, joined where they meet, nor a stroke) and holds at least {@link #MIN_SHARE} of its cells in a limb part q whose bones do not run through
- * it (it holds less than {@link ForeignPieces#BONE_SHARE} of the deepest cells along them,
- * {@link ForeignPieces#deepestCells}: the head's bones lie in the face, not in the hair),
- * and also cells of a limb unrelated to q (neither q's nor hanging from q nor carrying it: an arm
- * beside the head) hangs from q when a bone of such a limb runs through it (the hair lies over the
- * arm), and from the part both limbs hang from (the body) when none does (a bag worn on the hip that
- * the hand rests on and the thigh runs behind): all its cells go to that part, and so do the cells of
- * its drawn outline that a limb unrelated to it held (the outline of hair lying over a sleeve is the
- * hair's). A region through
- * which a bone of each limb runs is shared (a shirt of one colour with its sleeves, trousers round
- * both legs) and stays as cut. Works on the part map's padded cell grid; allocates per call, on the
- * calling thread.
+ * within {@link PartMapper#EDGE_THRESHOLD} in colour of the cell the region was found from) that the
+ * growth from the bones cuts among the head, the body and the arms whose bones run under it; the
+ * arms' share of it would ride up with the raised arms.
+ *
+ * <p>Only a region that is not made of lines counts (at least {@link #DEEP_SHARE} of its cells lie
+ * deeper than the widest drawn line inside it: not the outlines, joined where they meet, nor a
+ * stroke) and that is not {@link PartMapper#isDark dark} (a dark fill beside dark lines cannot be
+ * told from them). It hangs from a limb part q that holds at least {@link #MIN_SHARE} of its cells
+ * (and a square twice the widest line: less is a rim)
+ * while q's bones do not run through it (it holds less than {@link ForeignPieces#BONE_SHARE} of the
+ * deepest cells along them, {@link ForeignPieces#deepestCells}: the head's bones lie in the face, not
+ * in the hair), when a limb unrelated to q (neither q nor hanging from q nor carrying it: an arm beside
+ * the head) holds as much of it too and a bone of such a limb runs through it (the hair lies over the
+ * arm); when no bone of theirs does, it hangs from the part both limbs hang from (a bag worn on the
+ * hip that the hand rests on and the thigh runs behind goes to the body). All its cells go to that
+ * part, and so do the cells of its drawn outline that an unrelated limb held (the outline of hair
+ * lying over a sleeve is the hair's). Never when the region is most of a limb that would lose it
+ * (it keeps {@link #KEEP} of its cells outside), nor when a bone of q runs through the region too:
+ * then it is shared (a shirt of one colour with its sleeves, trousers round both legs) and stays as
+ * cut. Works on the part map's padded cell grid; allocates per call, on the calling thread.
  */
 final class HangingRegions {
     /** A limb holding at least this share of a region its bones do not run through is where the region hangs from. */
@@ -50,61 +55,76 @@ final class HangingRegions {
         }
         int[] region = new int[n];
         Arrays.fill(region, -1);
-        boolean[] given = new boolean[n];
-        int[] queue = new int[n];
-        int[] count = new int[parts];
+        int[] order = new int[n]; // every region's cells, region after region
+        java.util.List<int[]> found = new java.util.ArrayList<>(); // per region {offset in order, size}
+        java.util.BitSet lines = new java.util.BitSet(); // regions made of lines
+        java.util.BitSet dark = new java.util.BitSet(); // dark regions (a dark fill cannot be told from the lines beside it)
         int[] step = {1, -1, s, -s};
-        int regions = 0;
+        int filled = 0;
+        for (int start = 0; start < n; start++) {
+            if (region[start] >= 0 || label[start] < 0 || !ForeignPieces.flat(g, start)) {
+                continue;
+            }
+            int id = found.size(), head = filled, tail = filled;
+            order[tail++] = start;
+            region[start] = id;
+            int deep = 0;
+            while (head < tail) {
+                int u = order[head++];
+                deep += depth[u] > ink * Chamfer.UNIT ? 1 : 0;
+                for (int d : step) {
+                    int v = u + d;
+                    if (region[v] < 0 && ForeignPieces.flat(g, v) && PartMapper.colourStep(g.colour[start], g.colour[v]) == 0) {
+                        region[v] = id;
+                        order[tail++] = v;
+                    }
+                }
+            }
+            found.add(new int[]{filled, tail - filled});
+            lines.set(id, deep < DEEP_SHARE * (tail - filled));
+            dark.set(id, PartMapper.isDark(g.colour[start]));
+            filled = tail;
+        }
         int[] area = new int[parts];
         for (short l : label) {
             if (l >= 0) {
                 area[l]++;
             }
         }
-        for (int start = 0; start < n; start++) {
-            if (region[start] >= 0 || label[start] < 0 || !ForeignPieces.flat(g, start)) {
+        boolean[] given = new boolean[n];
+        int[] count = new int[parts];
+        for (int id = 0; id < found.size(); id++) {
+            int from = found.get(id)[0], size = found.get(id)[1];
+            if (lines.get(id) || dark.get(id)) {
                 continue;
             }
-            int id = regions++, head = 0, tail = 0;
-            queue[tail++] = start;
-            region[start] = id;
-            int deep = 0;
             Arrays.fill(count, 0);
-            while (head < tail) {
-                int u = queue[head++];
-                deep += depth[u] > ink * Chamfer.UNIT ? 1 : 0;
-                if (label[u] >= 0) {
-                    count[label[u]]++;
-                }
-                for (int d : step) {
-                    int v = u + d;
-                    if (region[v] < 0 && ForeignPieces.flat(g, v) && PartMapper.colourStep(g.colour[start], g.colour[v]) == 0) {
-                        region[v] = id;
-                        queue[tail++] = v;
-                    }
+            for (int k = from; k < from + size; k++) {
+                if (label[order[k]] >= 0) {
+                    count[label[order[k]]]++;
                 }
             }
-            int q = deep >= DEEP_SHARE * tail ? hangsFrom(groups, count, tail, area, boneCells, region, id) : -1;
+            int q = hangsFrom(groups, count, size, Math.max(MIN_SHARE * size, 4.0 * ink * ink), area, boneCells, region, id);
             if (q < 0) {
                 continue;
             }
-            for (int k = 0; k < tail; k++) {
-                label[queue[k]] = (short) q;
-                given[queue[k]] = true;
+            for (int k = from; k < from + size; k++) {
+                label[order[k]] = (short) q;
+                given[order[k]] = true;
             }
-            takeOutline(g, label, groups, q, queue, tail, ink, given);
+            takeOutline(g, label, groups, q, Arrays.copyOfRange(order, from, from + size), region, lines, ink, given);
         }
         return given;
     }
 
     /**
      * The part the region {@code id} hangs from (the class comment), or -1 when it stays as cut;
-     * {@code count}: its cells per part, {@code size} in all.
+     * {@code count}: its cells per part, {@code size} in all; a limb counts from {@code least} cells.
      */
-    private static int hangsFrom(PartGroups groups, int[] count, int size, int[] area, int[][] boneCells, int[] region, int id) {
+    private static int hangsFrom(PartGroups groups, int[] count, int size, double least, int[] area, int[][] boneCells, int[] region, int id) {
         int best = -1;
         for (int q = 1; q < count.length; q++) {
-            if (count[q] >= MIN_SHARE * size && (best < 0 || count[q] > count[best])
+            if (count[q] >= least && (best < 0 || count[q] > count[best])
                     && boneShare(groups, q, boneCells, region, id) < ForeignPieces.BONE_SHARE) {
                 best = q;
             }
@@ -116,7 +136,7 @@ final class HangingRegions {
         boolean unrelated = false, crossed = false;
         for (int p = 1; p < count.length; p++) {
             if (count[p] > 0 && !related(groups, p, best)) {
-                if (count[p] < MIN_SHARE * size) {
+                if (count[p] < least) {
                     continue; // a few cells the growth gave a limb beside it
                 }
                 unrelated = true;
@@ -149,12 +169,13 @@ final class HangingRegions {
 
     /**
      * Gives q the cells of the region's drawn outline held by a limb unrelated to q: its cells on a line
-     * next to the region (the line's near rim) and the {@link PartMapper#isDark dark} cells within twice
-     * {@code ink} steps of it through dark cells (the line itself, not the far rim, which is the fill of
-     * whatever lies beyond).
+     * next to the region (the line's near rim) and, within twice {@code ink} steps of it, the dark cells
+     * of regions made of lines (the line itself; not the far rim, which is the fill of whatever lies
+     * beyond, nor a dark fill such as black trousers).
      */
-    private static void takeOutline(PartGrid g, short[] label, PartGroups groups, int q, int[] cells, int size, int ink,
-                                    boolean[] given) {
+    private static void takeOutline(PartGrid g, short[] label, PartGroups groups, int q, int[] cells, int[] region,
+                                    java.util.BitSet lines, int ink, boolean[] given) {
+        int size = cells.length;
         int s = g.stride;
         int[] step = {1, -1, s, -s};
         java.util.HashMap<Integer, Integer> dist = new java.util.HashMap<>();
@@ -170,8 +191,8 @@ final class HangingRegions {
             }
             for (int d : step) {
                 int v = u + d;
-                boolean nearRim = du == 0 && !ForeignPieces.flat(g, v);
-                if (!g.opaque[v] || dist.containsKey(v) || !nearRim && !PartMapper.isDark(g.colour[v])) {
+                boolean flat = ForeignPieces.flat(g, v), inLine = flat ? region[v] >= 0 && lines.get(region[v]) && PartMapper.isDark(g.colour[v]) : du == 0;
+                if (!g.opaque[v] || dist.containsKey(v) || !inLine) {
                     continue;
                 }
                 dist.put(v, du + 1);
