@@ -12,8 +12,10 @@ import org.posegen.skeleton.SkeletonData;
  * sibling parts {@link Crotch#siblings} pairs (the thighs). They are drawn apart from the top of the
  * background between them (the gap: a skirt's hem, the crotch of trousers drawn as one shape), or
  * from the top of a dark line drawn between them that runs up from the gap ({@link DarkLines}: two
- * trouser legs drawn side by side, each in its outline), whichever is higher. That depth, along the
- * legs' mean direction, is the crotch line.
+ * trouser legs drawn side by side, each in its outline, dark on dark cloth too), whichever is higher.
+ * The line may begin up to {@link #MAX_FOOT} of a thigh above the gap, or above the legs' end when no
+ * background shows between them: shoes drawn touching, filled dark, lie between. That depth, along
+ * the legs' mean direction, is the crotch line.
  *
  * <p>Above the crotch line the garment is weighted as a rigger weights a skirt mesh, smoothly by
  * position alone: the hips at its top giving way to the thighs over half its depth (or half a
@@ -48,6 +50,11 @@ final class JoinedLegs {
     static final int LINE_MISSES = 3;
     /** Shortest line between the legs, as a share of the thigh (shorter: the outlines meeting above the gap). */
     static final double MIN_LINE = 0.1;
+    /**
+     * Farthest above the gap (or the legs' end) the line between the legs may begin, as a share of the
+     * thigh: shoes or feet drawn touching lie between them.
+     */
+    static final double MAX_FOOT = 0.3;
 
     /** Two legs hanging side by side off one part, and where they are one piece. */
     static final class Pair {
@@ -240,28 +247,45 @@ final class JoinedLegs {
                 }
             }
             boolean[] line = DarkLines.of(rgb, seen, bw, bh, LINE_RADIUS, LINE_DEPTH);
-            int top = gap, misses = 0;
-            for (int d = gap - 1; d >= d0 && misses <= LINE_MISSES; d--) {
-                double sa = along(lineA, d), sb = along(lineB, d), lo = Math.min(sa, sb), span = Math.abs(sb - sa);
-                int n = 0, on = 0;
-                for (double f = 0.2; f <= 0.8 + 1e-9; f += span > 10 ? 1 / span : 0.1) {
-                    int i = pixel(map, d + 0.5, lo + f * span);
-                    if (i < 0) {
-                        continue;
-                    }
-                    int x = i % w - x0, y = i / w - y0;
-                    n++;
-                    on += x >= 0 && y >= 0 && x < bw && y < bh && line[y * bw + x] ? 1 : 0;
-                }
-                // a line along the legs crosses the strip in a few samples; a hem or a belt fills it
-                if (on > 0 && 2 * on <= n) {
+            double shortest = MIN_LINE * thigh, foot = MAX_FOOT * thigh;
+            int top = gap, bottom = -1, misses = 0;
+            for (int d = gap - 1; d >= d0; d--) {
+                if (lineRow(map, line, x0, y0, bw, bh, d)) {
+                    bottom = bottom < 0 ? d : bottom;
                     top = d;
                     misses = 0;
-                } else {
-                    misses++;
+                } else if (bottom >= 0 && ++misses > LINE_MISSES) {
+                    if (bottom - top + 1 >= shortest) {
+                        return top;
+                    }
+                    bottom = -1; // a short piece (a shoe's or a hem's edge): look on above it
+                    misses = 0;
+                }
+                if (bottom < 0 && gap - d > foot) {
+                    break;
                 }
             }
-            return gap - top >= MIN_LINE * thigh ? top : gap;
+            return bottom >= 0 && bottom - top + 1 >= shortest ? top : gap;
+        }
+
+        /**
+         * Whether the line crosses the strip between the legs at depth d: in a few of its samples
+         * (a line along the legs), not in most (a hem, a belt, shoes drawn dark).
+         */
+        private boolean lineRow(PartMap map, boolean[] line, int x0, int y0, int bw, int bh, int d) {
+            int w = map.width();
+            double sa = along(lineA, d), sb = along(lineB, d), lo = Math.min(sa, sb), span = Math.abs(sb - sa);
+            int n = 0, on = 0;
+            for (double f = 0.2; f <= 0.8 + 1e-9; f += span > 10 ? 1 / span : 0.1) {
+                int i = pixel(map, d + 0.5, lo + f * span);
+                if (i < 0) {
+                    continue;
+                }
+                int x = i % w - x0, y = i / w - y0;
+                n++;
+                on += x >= 0 && y >= 0 && x < bw && y < bh && line[y * bw + x] ? 1 : 0;
+            }
+            return on > 0 && 2 * on <= n;
         }
 
         /** Which leg part q is on: 0 for a's, 1 for b's, 2 for the part they hang off, -1 for none. */

@@ -19,13 +19,16 @@ import org.posegen.skeleton.SkeletonData;
  * the style of {@link LegFigure} (the same body, arms hanging clear, the rig of {@link LegFigure#rig}),
  * outlined or flat (no line at all). {@link Kind} says what: a long skirt to mid-calf over bare legs,
  * a coat to the knees over trousers, or trousers whose legs touch from the crotch to the knees and
- * part below them, drawn as two legs each in its own outline (a line between them) or as one shape.
+ * part below them, drawn as two legs each in its own outline (a line between them) or as one shape,
+ * or dark trousers whose legs touch along their whole length, each in its outline, over shoes that
+ * touch too (the line between them is dark on dark cloth and no background shows between the legs).
  * The picture's pieces are kept: each leg's shape and the garment's colour, and {@link #crotchY}, the
- * row where the garment stops holding both legs (the skirt's or coat's hem, the trousers' knees).
+ * row where the garment stops holding both legs (the skirt's or coat's hem, the trousers' knees; for
+ * trousers touching along their whole length the shirt's hem, where the line between them begins).
  */
 final class GarmentFigure {
     enum Kind {
-        LONG_SKIRT, COAT, TROUSERS_LINE, TROUSERS_JOINED
+        LONG_SKIRT, COAT, TROUSERS_LINE, TROUSERS_JOINED, TROUSERS_WHOLE
     }
 
     static final double CX = 130, TY0 = 96, TY1 = 236;
@@ -48,13 +51,20 @@ final class GarmentFigure {
         this.outlined = outlined;
         Color shirt = new Color(196, 62, 58), skin = new Color(244, 200, 160), ink = new Color(40, 30, 35);
         Color jeans = new Color(60, 90, 170), skirtC = new Color(70, 120, 60), coat = new Color(150, 90, 40), shoe = new Color(90, 50, 30);
-        boolean trousers = kind == Kind.TROUSERS_LINE || kind == Kind.TROUSERS_JOINED;
+        Color navy = new Color(52, 70, 92), blackShoe = new Color(36, 32, 38); // dark: the outline is only about 35 grey levels darker
+        boolean whole = kind == Kind.TROUSERS_WHOLE;
+        boolean trousers = kind == Kind.TROUSERS_LINE || kind == Kind.TROUSERS_JOINED || whole;
         double top = TY1 - 14;
         legs = new Shape[2];
         for (int s = 0; s < 2; s++) {
             double sign = s == 0 ? -1 : 1;
             Path2D leg = new Path2D.Double();
-            if (trousers) { // touching at the middle down to the knees, apart below them
+            if (whole) { // touching at the middle from the hips to the feet
+                leg.moveTo(CX + sign * 37, top);
+                leg.lineTo(CX - sign * 1, top);
+                leg.lineTo(CX - sign * 1, BOTTOM - 12);
+                leg.lineTo(CX + sign * 37, BOTTOM - 12);
+            } else if (trousers) { // touching at the middle down to the knees, apart below them
                 leg.moveTo(CX + sign * 37, top);
                 leg.lineTo(CX - sign * 1, top);
                 leg.lineTo(CX - sign * 1, KNEE);
@@ -70,19 +80,21 @@ final class GarmentFigure {
             leg.closePath();
             legs[s] = leg;
         }
-        Color legC = trousers || kind == Kind.COAT ? jeans : skin;
-        Color cloth = kind == Kind.LONG_SKIRT ? skirtC : kind == Kind.COAT ? coat : jeans;
+        Color legC = whole ? navy : trousers || kind == Kind.COAT ? jeans : skin;
+        Color cloth = kind == Kind.LONG_SKIRT ? skirtC : kind == Kind.COAT ? coat : legC;
         garment = cloth.getRGB() & 0xFFFFFF;
         legColour = legC.getRGB() & 0xFFFFFF;
         double hem = kind == Kind.LONG_SKIRT ? TY1 + 85 : kind == Kind.COAT ? KNEE : KNEE;
-        crotchY = hem;
+        crotchY = whole ? TY1 : hem;
         int w = 260, h = 380;
         picture = new BufferedImage(w, h, BufferedImage.TYPE_INT_ARGB);
         Graphics2D g = picture.createGraphics();
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
         g.setStroke(new BasicStroke(3f));
         for (double x : new double[]{CX - 24, CX + 24}) {
-            fill(g, new Ellipse2D.Double(x - 16, BOTTOM - 12, 32, 16), shoe, ink);
+            // under trousers touching along their length, shoes that overlap below the legs' ends, as clip art draws them
+            fill(g, whole ? new Ellipse2D.Double(x + Math.signum(x - CX) * -10 - 22, BOTTOM - 20, 44, 24)
+                    : new Ellipse2D.Double(x - 16, BOTTOM - 12, 32, 16), whole ? blackShoe : shoe, ink);
         }
         if (kind == Kind.TROUSERS_JOINED) {
             Area both = new Area(legs[0]);

@@ -15,8 +15,12 @@ import org.posegen.testutil.SharedRenderer;
  * touching to the knees as one shape; outlined and flat) stays one piece when the legs spread, stride
  * or one goes up as in {@code sit}: no wedge opens up its middle and its pieces do not part; trousers
  * touching to the knees, drawn as one shape or as two legs each in its outline, leave no tongue of
- * trouser hanging between the legs ({@link GarmentMove}). Before {@link JoinedLegs}: the skirt's gap
- * up to 2.7 %, the garment's pieces 22-124 px apart, strays up to 4.2 % of a leg.
+ * trouser hanging between the legs ({@link GarmentMove}); dark trousers touching along their whole
+ * length, a dark line between them and shoes touching, part from the line's top as two legs instead
+ * of stretching into one tent of cloth. Before {@link JoinedLegs}: the skirt's gap up to 2.7 %, the
+ * garment's pieces 22-124 px apart, strays up to 4.2 % of a leg; before the line may begin above the
+ * shoes, the whole-length trousers' strays 22.7 / 51.0 / 45.9 % (spread, stride,
+ * sit): one tent of cloth.
  */
 class JoinedLegsTest {
     @RegisterExtension
@@ -34,10 +38,13 @@ class JoinedLegsTest {
         StringBuilder bad = new StringBuilder(), all = new StringBuilder();
         for (GarmentFigure.Kind kind : GarmentFigure.Kind.values()) {
             for (boolean outlined : new boolean[]{true, false}) {
+                if (kind == GarmentFigure.Kind.TROUSERS_WHOLE && !outlined) {
+                    continue; // no line and no gap at all: nothing tells two legs from one piece
+                }
                 GarmentFigure f = GarmentFigure.draw(kind, outlined);
                 RiggedCharacter c = f.figure().character();
                 PartedCharacter pc = PartedCharacter.of(c);
-                boolean onePiece = kind != GarmentFigure.Kind.TROUSERS_LINE;
+                boolean onePiece = kind != GarmentFigure.Kind.TROUSERS_LINE && kind != GarmentFigure.Kind.TROUSERS_WHOLE;
                 for (LegMove.Move m : LegMove.MOVES) {
                     GarmentMove.Result r = GarmentMove.measure(GL.get(), f, c, pc, m);
                     String line = String.format(Locale.ROOT, "%s %s: gap %.1f %%, stray %.1f %%, torn %.2f px; ", f.name(), m.name(),
@@ -64,7 +71,7 @@ class JoinedLegsTest {
             JoinedLegs.Pair pair = legs.pair(0);
             double jointY = c.rig().bone(c.rig().indexOf("upper_leg_l")).startY();
             double crotchY = pair.my + pair.crotch * pair.uy;
-            if (kind == GarmentFigure.Kind.TROUSERS_LINE) {
+            if (kind == GarmentFigure.Kind.TROUSERS_LINE || kind == GarmentFigure.Kind.TROUSERS_WHOLE) {
                 // the line between the legs runs up to the shirt's hem: the legs are apart from there on
                 assertTrue(crotchY < GarmentFigure.TY1 + 4, f.name() + ": crotch line at " + crotchY);
             } else {
