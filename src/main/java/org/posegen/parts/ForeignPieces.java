@@ -17,8 +17,11 @@ import java.util.Arrays;
  * drawn in one colour with the coat it lies on stays the forearm's) and the outside part holds less
  * than {@link #ENCLOSED} of the piece's rim (a fitted hand bone that starts on the belt beside the
  * drawn wrist does not keep the belt), or the part is a seamless limb ({@link LimbReach#seamless}:
- * a forearm of the shirt's colour over the shirt, which its reach already holds to its width). Works on the part map's padded cell grid; allocates per
- * call, on the calling thread.
+ * a forearm of the shirt's colour over the shirt, which its reach already holds to its width), or the
+ * piece is at least {@link #MOST} of its part (a shin drawn touching the other one along its whole
+ * length, the line between them too faint to part their flat regions: the other shin holds most of
+ * its rim, and it is still the shin). Works on the part map's padded cell grid; allocates per call,
+ * on the calling thread.
  */
 final class ForeignPieces {
     /** A piece holding at least this share of its part's bone cells is the limb itself and stays. */
@@ -26,6 +29,9 @@ final class ForeignPieces {
 
     /** A piece whose rim runs into another part's flat region for at least this share is that region's, whatever bone crosses it. */
     static final double ENCLOSED = 0.75;
+
+    /** A piece holding a bone of its part and at least this share of the part's cells is the limb itself, however enclosed. */
+    static final double MOST = 0.5;
 
     private ForeignPieces() {
     }
@@ -55,6 +61,10 @@ final class ForeignPieces {
         int[][] boneCells = new int[groups.rig().boneCount()][];
         for (int b = 0; b < boneCells.length; b++) {
             boneCells[b] = deepestCells(g, depth, seg, b);
+        }
+        int[] size = new int[groups.partCount()];
+        for (short l : label) {
+            size[Math.max(0, l)]++;
         }
         for (int start = 0; start < n; start++) {
             int p = label[start];
@@ -104,7 +114,7 @@ final class ForeignPieces {
                 foreign += inLimb(groups, p, q) ? 0 : votes[q];
             }
             boolean bone = holdsABone(groups, p, boneCells, piece, id);
-            if (best >= 0 && foreign > own && (!bone || (foreign >= ENCLOSED * rim && !reach.seamless(p)))) {
+            if (best >= 0 && foreign > own && (!bone || (foreign >= ENCLOSED * rim && !reach.seamless(p) && tail < MOST * size[p]))) {
                 for (int k = 0; k < tail; k++) {
                     label[queue[k]] = (short) best;
                     given[queue[k]] = true;
