@@ -18,9 +18,10 @@ import java.util.Arrays;
  * than {@link #ENCLOSED} of the piece's rim (a fitted hand bone that starts on the belt beside the
  * drawn wrist does not keep the belt), or the part is a seamless limb ({@link LimbReach#seamless}:
  * a forearm of the shirt's colour over the shirt, which its reach already holds to its width), or the
- * piece is at least {@link #MOST} of its part (a shin drawn touching the other one along its whole
- * length, the line between them too faint to part their flat regions: the other shin holds most of
- * its rim, and it is still the shin). Works on the part map's padded cell grid; allocates per call,
+ * piece is at least {@link #MOST} of its part and the outside part is another limb, not one it hangs
+ * from (a shin drawn touching the other one along its whole length, the line between them too faint
+ * to part their flat regions: the other shin holds most of its rim, and it is still the shin; a
+ * forearm hidden behind the back, whose part is a piece of the body, still goes to the body). Works on the part map's padded cell grid; allocates per call,
  * on the calling thread.
  */
 final class ForeignPieces {
@@ -114,7 +115,8 @@ final class ForeignPieces {
                 foreign += inLimb(groups, p, q) ? 0 : votes[q];
             }
             boolean bone = holdsABone(groups, p, boneCells, piece, id);
-            if (best >= 0 && foreign > own && (!bone || (foreign >= ENCLOSED * rim && !reach.seamless(p) && tail < MOST * size[p]))) {
+            if (best >= 0 && foreign > own && (!bone || (foreign >= ENCLOSED * rim && !reach.seamless(p)
+                    && (tail < MOST * size[p] || hangsFrom(groups, p, best))))) {
                 for (int k = 0; k < tail; k++) {
                     label[queue[k]] = (short) best;
                     given[queue[k]] = true;
@@ -172,6 +174,16 @@ final class ForeignPieces {
     /** An opaque cell off every drawn line. */
     static boolean flat(PartGrid g, int i) {
         return g.opaque[i] && !LimbReach.onLine(g, i);
+    }
+
+    /** True when part q is one the limb p hangs from, the body part included (not another limb beside it). */
+    private static boolean hangsFrom(PartGroups groups, int p, int q) {
+        for (int r = groups.parentPart(p); r >= 0; r = r == 0 ? -1 : groups.parentPart(r)) {
+            if (r == q) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** True when part q is p or a part the limb p hangs from (up to the body part, not included). */
