@@ -351,10 +351,21 @@ public final class PartMapper {
         }
     }
 
-    /** Gives every unlabelled cell the label of a nearest labelled one (breadth first over the whole grid). */
+    /**
+     * Faint cells farther than this from every grown one (in cells; alpha under half the picture's
+     * strongest, as a haze or a backdrop of alpha 30 around the figure) stay with the body part: they
+     * are no piece of a limb, and torn into the limbs' parts they flew off with them.
+     */
+    static final int FAINT_REACH = 3;
+
+    /**
+     * Gives every unlabelled cell the label of a nearest labelled one (breadth first over the whole
+     * grid), or the body part's beyond {@link #FAINT_REACH} cells of every labelled one.
+     */
     private static void fillUnreached(PartGrid g, short[] label) {
         int s = g.stride;
         int[] queue = new int[label.length];
+        int[] steps = new int[label.length];
         int head = 0, tail = 0;
         for (int cy = 0; cy < g.height; cy++) {
             for (int cx = 0; cx < g.width; cx++) {
@@ -377,7 +388,8 @@ public final class PartMapper {
                 if (cx < 0 || cy < 0 || cx >= g.width || cy >= g.height || label[v] != PartMap.NONE) {
                     continue;
                 }
-                label[v] = label[u];
+                steps[v] = steps[u] + 1;
+                label[v] = steps[v] > FAINT_REACH ? 0 : label[u];
                 queue[tail++] = v;
             }
         }
