@@ -176,14 +176,9 @@ final class ForeignPieces {
         return g.opaque[i] && !LimbReach.onLine(g, i);
     }
 
-    /** True when part q is one the limb p hangs from, the body part included (not another limb beside it). */
+    /** True when part q is one the limb p hangs from, the body part (0) included (not another limb beside it). */
     private static boolean hangsFrom(PartGroups groups, int p, int q) {
-        for (int r = groups.parentPart(p); r >= 0; r = r == 0 ? -1 : groups.parentPart(r)) {
-            if (r == q) {
-                return true;
-            }
-        }
-        return false;
+        return q == 0 || q != p && inLimb(groups, p, q);
     }
 
     /** True when part q is p or a part the limb p hangs from (up to the body part, not included). */
