@@ -28,11 +28,7 @@ final class HangingPieces {
     static int join(float[] cov, int aw, int ah) {
         int joined = 0;
         for (int round = 0; round < ROUNDS; round++) {
-            boolean[] on = new boolean[cov.length];
-            for (int i = 0; i < on.length; i++) {
-                on[i] = cov[i] >= 0.5f;
-            }
-            Components c = Components.of(on, aw, ah);
+            Components c = WorkMask.halfCovered(cov, aw, ah);
             if (c.count() < 2) {
                 return joined;
             }

@@ -95,13 +95,11 @@ final class WorkMask {
         int k = (int) Math.max(1, Math.ceil(Math.sqrt((double) pw * ph / ANALYSIS_PIXELS)));
         int aw = (pw + k - 1) / k, ah = (ph + k - 1) / k;
         float[] cov = blockCoverage(picture, k, aw, ah);
-        boolean[] on = new boolean[aw * ah];
         boolean any = false;
-        for (int i = 0; i < on.length; i++) {
-            on[i] = cov[i] >= 0.5f;
-            any |= cov[i] > 0;
+        for (float v : cov) {
+            any |= v > 0;
         }
-        Components c = Components.of(on, aw, ah);
+        Components c = halfCovered(cov, aw, ah);
         if (c.count() == 0) {
             throw new FitException(any ? "no part of the picture is at least half opaque: there is no character to fit"
                     : "the picture has no opaque pixels: there is no character to fit", false);
@@ -112,10 +110,7 @@ final class WorkMask {
         int pieces = HangingPieces.join(joined, aw, ah);
         if (pieces > 0) {
             cov = joined;
-            for (int i = 0; i < on.length; i++) {
-                on[i] = cov[i] >= 0.5f;
-            }
-            c = Components.of(on, aw, ah);
+            c = halfCovered(cov, aw, ah);
             notes.add(pieces + " piece(s) drawn apart by a thin gap (a pictogram's leg or skirt) joined to what they hang from");
         }
         int[] order = c.bySize();
@@ -123,10 +118,7 @@ final class WorkMask {
         if (order.length > 1 && floatingHead(c, main, order[1])) {
             cov = cov.clone();
             joinHead(c, main, order[1], cov, aw);
-            for (int i = 0; i < on.length; i++) {
-                on[i] = cov[i] >= 0.5f;
-            }
-            c = Components.of(on, aw, ah);
+            c = halfCovered(cov, aw, ah);
             order = c.bySize();
             main = order[0];
             notes.add("a separate head above the body (a pictogram's) was joined to it");
@@ -188,6 +180,15 @@ final class WorkMask {
             }
         }
         return new WorkMask(w, h, in, coverage, k / f, ox * k, oy * k, notes);
+    }
+
+    /** The components of the cells at least half covered ({@code cov} 0..1 per cell of an {@code aw} x {@code ah} grid). */
+    static Components halfCovered(float[] cov, int aw, int ah) {
+        boolean[] on = new boolean[cov.length];
+        for (int i = 0; i < on.length; i++) {
+            on[i] = cov[i] >= 0.5f;
+        }
+        return Components.of(on, aw, ah);
     }
 
     /** The share of component {@code id}'s cells whose eight neighbours all belong to it. */
